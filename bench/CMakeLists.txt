@@ -1,0 +1,7 @@
+file(GLOB _benches ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(_b ${_benches})
+  get_filename_component(_n ${_b} NAME_WE)
+  add_executable(${_n} ${_b})
+  target_link_libraries(${_n} PRIVATE navfilter navio navsim benchmark::benchmark_main)
+  target_compile_definitions(${_n} PRIVATE NAVD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,53 @@
+// The WGS84 Earth: geodetic <-> ECEF conversion, the local NED frame, normal
+// gravity and Earth rotation, all through GeographicLib.
+//
+// GeographicLib hands out local vectors east-north-up; everything here is
+// converted to north-east-down, navd's local frame.
+// References: GeographicLib::Geocentric, GeographicLib::NormalGravity
+// (Karney; Moritz, "Geodetic Reference System 1980"); Groves, "Principles of
+// GNSS, Inertial, and Multisensor Integrated Navigation Systems", 2nd ed., ch. 2.
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace navd {
+
+/// Geodetic coordinates on WGS84: latitude and longitude in rad, height above
+/// the ellipsoid in m.
+struct Geodetic {
+  double lat_rad = 0.0;
+  double lon_rad = 0.0;
+  double h_m = 0.0;
+};
+
+namespace earth {
+
+/// WGS84 Earth rotation rate (rad/s).
+constexpr double kOmega_ie_radps = 7.292115e-5;
+/// WGS84 geocentric gravitational constant GM (m^3/s^2).
+constexpr double kGM_m3ps2 = 3.986004418e14;
+
+/// omega_ie_e: Earth rotation vector in ECEF (rad/s).
+inline Eigen::Vector3d omega_ie_e() { return {0.0, 0.0, kOmega_ie_radps}; }
+
+/// ECEF position (m) of a geodetic point.
+Eigen::Vector3d geodetic_to_ecef(const Geodetic& g);
+
+/// Geodetic coordinates of an ECEF position (m); exact (Karney's method).
+Geodetic ecef_to_geodetic(const Eigen::Vector3d& r_e_m);
+
+/// C_n_e: rotates local NED coordinates at (lat, lon) to ECEF.
+Eigen::Matrix3d C_n_e(double lat_rad, double lon_rad);
+
+/// g_e: gravity (gravitation plus centrifugal) of the WGS84 normal gravity
+/// field at ECEF position r_e_m, in ECEF (m/s^2). Valid above and below the
+/// ellipsoid (closed form, GeographicLib::NormalGravity::U).
+Eigen::Vector3d gravity_e(const Eigen::Vector3d& r_e_m);
+
+/// d(g_e)/d(r_e): gradient of gravity_e (1/s^2), point-mass gravitation plus
+/// the exact centrifugal term. Its error (the J2 part, ~1e-3 relative) is far
+/// below what matters for covariance propagation.
+Eigen::Matrix3d gravity_gradient_e(const Eigen::Vector3d& r_e_m);
+
+}  // namespace earth
+}  // namespace navd
