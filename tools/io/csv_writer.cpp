@@ -1,0 +1,119 @@
+#include "tools/io/csv_writer.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace navd::io {
+namespace {
+constexpr std::size_t kBufferBytes = 1 << 20;
+// Longest field to_chars can produce at the precisions allowed (fixed notation
+// of 1e308 with 17 decimals), so one field always fits after a flush check.
+constexpr std::size_t kMaxField = 340;
+constexpr int kMaxPrecision = 17;
+
+bool ends_with(const std::string& s, const char* suffix) {
+  const std::size_t n = std::strlen(suffix);
+  return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+}  // namespace
+
+ColumnSpec column_spec(std::string name) {
+  auto fixed = [&](int p) { return ColumnSpec{std::move(name), Notation::Fixed, p}; };
+  if (name == "t_s" || name == "t_rx_s" || name == "lat_deg" || name == "lon_deg") return fixed(9);
+  if (name == "status" || name == "fix") return fixed(0);
+  if (ends_with(name, "_deg")) return fixed(6);
+  if (ends_with(name, "_m")) return fixed(5);
+  if (ends_with(name, "_mps")) return fixed(6);
+  return ColumnSpec{std::move(name), Notation::General, 12};
+}
+
+std::vector<ColumnSpec> column_specs(const std::vector<std::string>& names) {
+  std::vector<ColumnSpec> specs;
+  specs.reserve(names.size());
+  for (const auto& n : names) specs.push_back(column_spec(n));
+  return specs;
+}
+
+CsvWriter::CsvWriter(std::string path, std::vector<ColumnSpec> columns, const std::string& comment)
+    : path_(std::move(path)), columns_(std::move(columns)), file_(nullptr, &std::fclose) {
+  if (columns_.empty()) throw std::runtime_error(path_ + ": a CSV file needs at least one column");
+  for (const auto& c : columns_) {
+    if (c.name.empty() || c.name.find_first_of(",\n#") != std::string::npos) {
+      throw std::runtime_error(path_ + ": invalid column name '" + c.name + "'");
+    }
+    if (c.precision < 0 || c.precision > kMaxPrecision) {
+      throw std::runtime_error(path_ + ": column " + c.name + ": precision out of [0, 17]");
+    }
+  }
+  file_.reset(std::fopen(path_.c_str(), "wb"));
+  if (!file_) throw std::runtime_error("cannot create " + path_ + ": " + std::strerror(errno));
+  buf_.resize(kBufferBytes);
+  std::string head;
+  std::size_t start = 0;
+  while (start < comment.size()) {
+    const std::size_t end = std::min(comment.find('\n', start), comment.size());
+    head += "# " + comment.substr(start, end - start) + "\n";
+    start = end + 1;
+  }
+  for (std::size_t i = 0; i < columns_.size(); ++i) head += (i ? "," : "") + columns_[i].name;
+  head += "\n";
+  put(head.data(), head.size());
+}
+
+CsvWriter::~CsvWriter() {
+  if (!file_) return;
+  flush();
+}
+
+void CsvWriter::put(const char* s, std::size_t n) {
+  while (n > 0) {
+    if (used_ == buf_.size()) flush();
+    const std::size_t k = std::min(n, buf_.size() - used_);
+    std::memcpy(buf_.data() + used_, s, k);
+    used_ += k;
+    s += k;
+    n -= k;
+  }
+}
+
+void CsvWriter::write_row(const double* values) {
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (buf_.size() - used_ < kMaxField + 2) flush();
+    char* p = buf_.data() + used_;
+    if (i > 0) *p++ = ',';
+    const double v = values[i];
+    if (!std::isnan(v)) {
+      const ColumnSpec& c = columns_[i];
+      const auto fmt = c.notation == Notation::Fixed ? std::chars_format::fixed
+                                                     : std::chars_format::general;
+      p = std::to_chars(p, buf_.data() + buf_.size(), v, fmt, c.precision).ptr;
+    }
+    used_ = static_cast<std::size_t>(p - buf_.data());
+  }
+  buf_[used_++] = '\n';
+}
+
+void CsvWriter::write_row(const std::vector<double>& values) {
+  if (values.size() != columns_.size()) {
+    throw std::invalid_argument(path_ + ": row of " + std::to_string(values.size()) +
+                                " values, expected " + std::to_string(columns_.size()));
+  }
+  write_row(values.data());
+}
+
+void CsvWriter::flush() {
+  if (used_ > 0 && std::fwrite(buf_.data(), 1, used_, file_.get()) != used_) failed_ = true;
+  used_ = 0;
+}
+
+void CsvWriter::close() {
+  if (!file_) return;
+  flush();
+  const bool close_failed = std::fclose(file_.release()) != 0;
+  if (failed_ || close_failed) throw std::runtime_error("error writing " + path_);
+}
+
+}  // namespace navd::io
