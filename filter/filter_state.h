@@ -1,0 +1,32 @@
+// The filter's nominal (total) state and the error-state algebra on it.
+//
+// Error convention: x_true = x_est (+) dx, additive for every block except
+// attitude, which is a left perturbation in ECEF: C_true = Exp(psi) C_est.
+#pragma once
+
+#include "filter/imu_error_model.h"
+#include "filter/state_layout.h"
+#include "filter/strapdown.h"
+
+namespace navd {
+
+struct FilterState {
+  NavState nav;
+  ImuErrors imu;
+  Eigen::Vector3d temp_a_C = Eigen::Vector3d::Constant(20.0);
+  Eigen::Vector3d mag_bias_b_nT = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();
+  double gps_time_offset_s = 0.0;
+};
+
+/// x (+) dx over the active blocks of the layout.
+FilterState boxplus(const FilterState& x, const StateVector& dx, const StateLayout& L);
+
+/// a (-) b: the error state dx with b (+) dx == a (attitude by the SO(3) log).
+StateVector boxminus(const FilterState& a, const FilterState& b, const StateLayout& L);
+
+/// Left Jacobian of SO(3): Exp(phi + e) ~= Exp(J_l(phi) e) Exp(phi).
+/// Barfoot, "State Estimation for Robotics", eq. 7.77.
+Eigen::Matrix3d so3_left_jacobian(const Eigen::Vector3d& phi);
+
+}  // namespace navd

@@ -1,0 +1,90 @@
+// Pseudo-measurements of a land vehicle and the temperature sensors:
+//   ZUPT: v_e = 0 when static                                  (m/s, ECEF)
+//   ZARU: w_eb_b = w_ib_b - C_b_e^T w_ie_e = 0 when static      (rad/s, body)
+//   NHC:  the lateral and vertical components of C_b_v C_b_e^T v_e are 0
+//         (Shin, "Estimation techniques for low-cost inertial navigation",
+//         UCGE 20219, 2005, sec. 5.3.2)
+//   temperature: the accelerometer temperature states against their sensors.
+#pragma once
+
+#include "filter/imu_correction.h"
+#include "filter/measurement.h"
+
+namespace navd {
+
+class ZuptModel final : public MeasurementModel {
+ public:
+  explicit ZuptModel(const StateLayout& L) : L_(L) {}
+  void set(double sigma_mps) { var_ = sigma_mps * sigma_mps; }
+  MeasType type() const override { return MeasType::Zupt; }
+  int dim() const override { return 3; }
+  void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
+  void noise(int row, MeasMatrix& R) const override {
+    R.block<3, 3>(row, row) = var_ * Eigen::Matrix3d::Identity();
+  }
+
+ private:
+  StateLayout L_;
+  double var_ = 1.0;
+};
+
+class ZaruModel final : public MeasurementModel {
+ public:
+  ZaruModel(const StateLayout& L, const ImuCorrector& imu) : L_(L), imu_(imu) {}
+  /// w_raw_radps: the raw gyro output averaged over the static window.
+  void set(const Eigen::Vector3d& w_raw_radps, double sigma_radps) {
+    raw_.w_ib_b_radps = w_raw_radps;
+    var_ = sigma_radps * sigma_radps;
+  }
+  MeasType type() const override { return MeasType::Zaru; }
+  int dim() const override { return 3; }
+  void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
+  void noise(int row, MeasMatrix& R) const override {
+    R.block<3, 3>(row, row) = var_ * Eigen::Matrix3d::Identity();
+  }
+
+ private:
+  StateLayout L_;
+  const ImuCorrector& imu_;
+  ImuSample raw_;
+  double var_ = 1.0;
+};
+
+class NhcModel final : public MeasurementModel {
+ public:
+  NhcModel(const StateLayout& L, const Eigen::Matrix3d& C_b_v) : L_(L), C_b_v_(C_b_v) {}
+  void set(double sigma_mps) { var_ = sigma_mps * sigma_mps; }
+  MeasType type() const override { return MeasType::Nhc; }
+  int dim() const override { return 2; }
+  void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
+  void noise(int row, MeasMatrix& R) const override {
+    R.block<2, 2>(row, row) = var_ * Eigen::Matrix2d::Identity();
+  }
+
+ private:
+  StateLayout L_;
+  Eigen::Matrix3d C_b_v_;
+  double var_ = 1.0;
+};
+
+class TemperatureModel final : public MeasurementModel {
+ public:
+  explicit TemperatureModel(const StateLayout& L) : L_(L) {}
+  void set(const Eigen::Vector3d& temp_C, double sigma_C) {
+    z_ = temp_C;
+    var_ = sigma_C * sigma_C;
+  }
+  MeasType type() const override { return MeasType::Temperature; }
+  int dim() const override { return 3; }
+  void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
+  void noise(int row, MeasMatrix& R) const override {
+    R.block<3, 3>(row, row) = var_ * Eigen::Matrix3d::Identity();
+  }
+
+ private:
+  StateLayout L_;
+  Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
+  double var_ = 1.0;
+};
+
+}  // namespace navd

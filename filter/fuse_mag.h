@@ -1,0 +1,64 @@
+// Magnetometer fusion: the calibrated field in body axes against the
+// reference Earth field at the current position (Lorga et al., sec. 3),
+//   vector:  h = C_b_e^T B_ref_e + b_m                       (nT, body)
+//   heading: h = horizontal angle of C_b_n (B_b - b_m) minus that of B_ref_n,
+//            whose true value is zero (rad)
+// The gates on field magnitude and dip, which reject a disturbed field before
+// it reaches the chi-square gate, are in mag_gate().
+#pragma once
+
+#include "filter/measurement.h"
+
+namespace navd {
+
+class MagVectorModel final : public MeasurementModel {
+ public:
+  explicit MagVectorModel(const StateLayout& L) : L_(L) {}
+  /// B_b_nT: calibrated measurement in body axes; B_ref_e_nT: reference field.
+  void set(const Eigen::Vector3d& B_b_nT, const Eigen::Vector3d& B_ref_e_nT, double sigma_nT) {
+    z_ = B_b_nT;
+    B_ref_e_ = B_ref_e_nT;
+    var_ = sigma_nT * sigma_nT;
+  }
+  MeasType type() const override { return MeasType::MagVector; }
+  int dim() const override { return 3; }
+  void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
+  void noise(int row, MeasMatrix& R) const override {
+    R.block<3, 3>(row, row) = var_ * Eigen::Matrix3d::Identity();
+  }
+
+ private:
+  StateLayout L_;
+  Eigen::Vector3d z_ = Eigen::Vector3d::Zero(), B_ref_e_ = Eigen::Vector3d::Zero();
+  double var_ = 1.0;
+};
+
+class MagHeadingModel final : public MeasurementModel {
+ public:
+  explicit MagHeadingModel(const StateLayout& L) : L_(L) {}
+  void set(const Eigen::Vector3d& B_b_nT, const Eigen::Vector3d& B_ref_n_nT, double sigma_rad) {
+    B_b_ = B_b_nT;
+    ref_angle_ = std::atan2(B_ref_n_nT.y(), B_ref_n_nT.x());
+    var_ = sigma_rad * sigma_rad;
+  }
+  MeasType type() const override { return MeasType::MagHeading; }
+  int dim() const override { return 1; }
+  void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
+  void noise(int row, MeasMatrix& R) const override { R(row, row) = var_; }
+
+ private:
+  StateLayout L_;
+  Eigen::Vector3d B_b_ = Eigen::Vector3d::Zero();
+  double ref_angle_ = 0.0;
+  double var_ = 1.0;
+};
+
+/// Why a magnetometer sample was refused before fusion.
+enum class MagGate { Pass, Magnitude, Dip };
+
+/// Compares the measured field (body axes, bias removed) rotated into NED with
+/// the estimated attitude C_b_n against the reference field in NED.
+MagGate mag_gate(const Eigen::Vector3d& B_b_nT, const Eigen::Matrix3d& C_b_n, const Eigen::Vector3d& B_ref_n_nT,
+                 double magnitude_gate_nT, double dip_gate_rad);
+
+}  // namespace navd

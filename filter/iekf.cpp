@@ -1,0 +1,119 @@
+#include "filter/iekf.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace navd {
+
+const char* meas_type_name(MeasType t) {
+  static const char* const names[kMeasTypeCount] = {"gps_pos", "gps_vel", "mag",  "mag_heading",
+                                                     "zupt",    "zaru",    "nhc", "temperature"};
+  const int i = static_cast<int>(t);
+  return i >= 0 && i < kMeasTypeCount ? names[i] : "?";
+}
+
+IteratedUpdate::IteratedUpdate(const StateLayout& L, int max_iterations, double convergence_tol)
+    : L_(L), max_iterations_(max_iterations), tol_(convergence_tol) {
+  if (max_iterations < 1) throw std::invalid_argument("filter.max_iterations must be at least 1");
+  if (!(convergence_tol >= 0.0)) throw std::invalid_argument("filter.convergence_tol must be >= 0");
+}
+
+int IteratedUpdate::evaluate(const FilterState& x, const MeasurementModel* const* models, int count,
+                             const bool* use, MeasVector& r, JacobianMatrix& H, MeasMatrix* R) const {
+  int m = 0;
+  for (int k = 0; k < count; ++k)
+    if (use[k]) m += models[k]->dim();
+  r.setZero(m);
+  H.setZero(m, L_.n());
+  if (R) R->setZero(m, m);
+  int row = 0;
+  for (int k = 0; k < count; ++k) {
+    if (!use[k]) continue;
+    models[k]->evaluate(x, row, r, H);
+    if (R) models[k]->noise(row, *R);
+    row += models[k]->dim();
+  }
+  return m;
+}
+
+UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const MeasurementModel* const* models,
+                                   int count, const double* gate) const {
+  UpdateStats st;
+  st.models = count;
+  const int n = L_.n();
+  const int ia = L_.at(Block::Att);
+
+  // Gate each model on its own innovation at the prior.
+  std::array<bool, kMaxModelsPerEpoch> all{}, use{};
+  all.fill(true);
+  MeasVector r;
+  JacobianMatrix H;
+  MeasMatrix R;
+  evaluate(x, models, count, all.data(), r, H, &R);
+  int row = 0, accepted = 0;
+  for (int k = 0; k < count; ++k) {
+    const int d = models[k]->dim();
+    const auto Hk = H.middleRows(row, d);
+    MeasMatrix S = Hk * P * Hk.transpose() + R.block(row, row, d, d);
+    Eigen::LLT<MeasMatrix> llt(S);
+    ModelOutcome& o = st.outcome[k];
+    o.type = models[k]->type();
+    o.dim = d;
+    o.nis = llt.info() == Eigen::Success ? r.segment(row, d).dot(llt.solve(r.segment(row, d))) : INFINITY;
+    o.accepted = std::isfinite(o.nis) && (gate[k] <= 0.0 || o.nis <= gate[k]);
+    use[k] = o.accepted;
+    accepted += o.accepted;
+    row += d;
+  }
+  if (accepted == 0) return st;
+
+  const FilterState prior = x;
+  StateVector d_i = StateVector::Zero(n);
+  GainMatrix K;
+  JacobianMatrix Ht;
+  for (int it = 0; it < max_iterations_; ++it) {
+    evaluate(x, models, count, use.data(), r, H, it == 0 ? &R : nullptr);
+    Ht = H;
+    Ht.middleCols<3>(ia) = H.middleCols<3>(ia) * so3_left_jacobian(d_i.segment<3>(ia));
+    const MeasVector nu = r + Ht * d_i;
+    const GainMatrix PHt = P * Ht.transpose();
+    MeasMatrix S = Ht * PHt;
+    S += R;
+    Eigen::LLT<MeasMatrix> llt(S);
+    if (llt.info() != Eigen::Success) {
+      st.numerical_fault = true;
+      x = prior;
+      return st;
+    }
+    K = llt.solve(PHt.transpose()).transpose();
+    const StateVector d_next = K * nu;
+    if (!d_next.allFinite()) {
+      st.numerical_fault = true;
+      x = prior;
+      return st;
+    }
+    st.iterations = it + 1;
+    const double step = (d_next - d_i).norm();
+    d_i = d_next;
+    x = boxplus(prior, d_i, L_);
+    if (step <= tol_) {
+      st.converged = true;
+      break;
+    }
+  }
+
+  StateMatrix IKH = StateMatrix::Identity(n, n);
+  IKH.noalias() -= K * Ht;
+  StateMatrix Pn = IKH * P * IKH.transpose();
+  Pn.noalias() += K * R * K.transpose();
+  // Reset to the posterior's tangent space: only the attitude rows and
+  // columns change, so G P G^T is formed on those alone.
+  const Eigen::Matrix3d J = so3_left_jacobian(d_i.segment<3>(ia));
+  Pn.middleRows<3>(ia) = (J * Pn.middleRows<3>(ia)).eval();
+  Pn.middleCols<3>(ia) = (Pn.middleCols<3>(ia) * J.transpose()).eval();
+  P = Pn;
+  P = 0.5 * (P + P.transpose()).eval();
+  return st;
+}
+
+}  // namespace navd

@@ -1,0 +1,47 @@
+#include "filter/imu_correction.h"
+
+namespace navd {
+
+ImuCorrector::ImuCorrector(const ImuConfig& cfg, const StateLayout& L)
+    : thermal_(cfg.thermal), L_(L), thermal_in_filter_(L.has(Block::AccelTemp)) {}
+
+void ImuCorrector::correct(const FilterState& x, const ImuSample& s, double dt_s,
+                           Eigen::Vector3d& w_out, Eigen::Vector3d& f_out) const {
+  const double k = s.increments ? dt_s : 1.0;
+  Eigen::Vector3d b_a = x.imu.b_a_mps2;
+  if (thermal_in_filter_) b_a += thermal_.bias(x.temp_a_C);
+  f_out = accel_matrix(x.imu.s_a, x.imu.n_a).inverse() * (s.f_b_mps2 - k * b_a);
+  w_out = gyro_matrix(x.imu.s_g, x.imu.a_g).inverse() * (s.w_ib_b_radps - k * x.imu.b_g_radps);
+}
+
+void ImuCorrector::accel_jacobian(const FilterState& x, const Eigen::Vector3d& f, RowBlock3& J) const {
+  J.setZero(3, L_.n());
+  const Eigen::Matrix3d Minv = -accel_matrix(x.imu.s_a, x.imu.n_a).inverse();
+  if (L_.has(Block::AccelBias)) J.middleCols<3>(L_.at(Block::AccelBias)) = Minv;
+  if (L_.has(Block::AccelScale)) J.middleCols<3>(L_.at(Block::AccelScale)) = Minv * f.asDiagonal();
+  if (L_.has(Block::AccelNonorth)) {
+    Eigen::Matrix3d dM_df;  // columns: n_yx, n_zx, n_zy
+    dM_df << 0, 0, 0,
+             f.x(), 0, 0,
+             0, f.x(), f.y();
+    J.middleCols<3>(L_.at(Block::AccelNonorth)) = Minv * dM_df;
+  }
+  if (L_.has(Block::AccelTemp))
+    J.middleCols<3>(L_.at(Block::AccelTemp)) = Minv * thermal_.slope(x.temp_a_C).asDiagonal();
+}
+
+void ImuCorrector::gyro_jacobian(const FilterState& x, const Eigen::Vector3d& w, RowBlock3& J) const {
+  J.setZero(3, L_.n());
+  const Eigen::Matrix3d Minv = -gyro_matrix(x.imu.s_g, x.imu.a_g).inverse();
+  if (L_.has(Block::GyroBias)) J.middleCols<3>(L_.at(Block::GyroBias)) = Minv;
+  if (L_.has(Block::GyroScale)) J.middleCols<3>(L_.at(Block::GyroScale)) = Minv * w.asDiagonal();
+  if (L_.has(Block::GyroMisalign)) {
+    Eigen::Matrix<double, 3, 6> dM_dw;  // columns: g_xy, g_xz, g_yx, g_yz, g_zx, g_zy
+    dM_dw << w.y(), w.z(), 0, 0, 0, 0,
+             0, 0, w.x(), w.z(), 0, 0,
+             0, 0, 0, 0, w.x(), w.y();
+    J.middleCols<6>(L_.at(Block::GyroMisalign)) = Minv * dM_dw;
+  }
+}
+
+}  // namespace navd

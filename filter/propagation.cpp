@@ -1,0 +1,137 @@
+#include "filter/propagation.h"
+
+#include <algorithm>
+
+#include "filter/earth.h"
+#include "filter/rotation.h"
+
+namespace navd {
+
+struct CovariancePropagator::NavRows {
+  Eigen::Matrix3d G;         // d(dv)/d(dr)
+  Eigen::Matrix3d Om;        // Omega_ie
+  Eigen::Matrix3d Fvpsi;     // -[(C f) x]
+  RowBlock3 CJf, CJw;        // C df/dx, C dw/dx (3 x n)
+};
+
+namespace {
+
+// Span [first, first+count) of the columns that any of the blocks occupies.
+void span_of(const StateLayout& L, std::initializer_list<Block> blocks, int& first, int& count) {
+  int lo = kMaxStates, hi = -1;
+  for (Block b : blocks) {
+    if (!L.has(b)) continue;
+    lo = std::min(lo, L.at(b));
+    hi = std::max(hi, L.at(b) + block_size(b));
+  }
+  first = hi < 0 ? 0 : lo;
+  count = hi < 0 ? 0 : hi - lo;
+}
+
+}  // namespace
+
+CovariancePropagator::CovariancePropagator(const FilterConfig& cfg, const StateLayout& L) : L_(L) {
+  const int n = L.n();
+  q_psd_ = StateVector::Zero(n);
+  tau_inv_ = StateVector::Zero(n);
+  gm_var_ = StateVector::Zero(n);
+  const ImuConfig& imu = cfg.imu;
+  const auto set = [&](Block b, double psd) {
+    if (L.has(b)) q_psd_.segment(L.at(b), block_size(b)).setConstant(psd);
+  };
+  set(Block::Vel, imu.accel_vrw_mps_per_sqrts * imu.accel_vrw_mps_per_sqrts);
+  set(Block::Att, imu.gyro_arw_rad_per_sqrts * imu.gyro_arw_rad_per_sqrts);
+  const auto bias = [&](Block b, double process) {
+    if (!L.has(b)) return;
+    if (imu.bias_process == BiasProcess::GaussMarkov) {
+      tau_inv_.segment<3>(L.at(b)).setConstant(1.0 / imu.bias_tau_s);
+      gm_var_.segment<3>(L.at(b)).setConstant(process * process);
+    } else {
+      set(b, process * process);
+    }
+  };
+  bias(Block::AccelBias, imu.accel_bias_process);
+  bias(Block::GyroBias, imu.gyro_bias_process);
+  const double pp = imu.param_process * imu.param_process;
+  for (Block b : {Block::AccelScale, Block::AccelNonorth, Block::GyroScale, Block::GyroMisalign}) set(b, pp);
+  set(Block::AccelTemp, imu.temp_process_C_per_sqrts * imu.temp_process_C_per_sqrts);
+  set(Block::MagBias, cfg.mag.bias_process_nT_per_sqrts * cfg.mag.bias_process_nT_per_sqrts);
+  span_of(L, {Block::AccelBias, Block::AccelScale, Block::AccelNonorth, Block::AccelTemp}, accel_first_,
+          accel_count_);
+  span_of(L, {Block::GyroBias, Block::GyroScale, Block::GyroMisalign}, gyro_first_, gyro_count_);
+}
+
+void CovariancePropagator::nav_rows(NavRows& R, const FilterState& x, const Eigen::Vector3d& f,
+                                    const Eigen::Vector3d& w, const ImuCorrector& imu) const {
+  const Eigen::Matrix3d C = x.nav.q_b_e.toRotationMatrix();
+  R.G = earth::gravity_gradient_e(x.nav.r_e_m);
+  R.Om = skew(earth::omega_ie_e());
+  R.Fvpsi = -skew(C * f);
+  RowBlock3 J;
+  imu.accel_jacobian(x, f, J);
+  R.CJf.noalias() = C * J;
+  imu.gyro_jacobian(x, w, J);
+  R.CJw.noalias() = C * J;
+}
+
+StateVector CovariancePropagator::process_noise(double dt) const {
+  StateVector q = q_psd_ * dt;
+  for (int i = 0; i < L_.n(); ++i)
+    if (tau_inv_(i) > 0.0) q(i) += gm_var_(i) * (1.0 - std::exp(-2.0 * dt * tau_inv_(i)));
+  return q;
+}
+
+void CovariancePropagator::propagate(StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f,
+                                     const Eigen::Vector3d& w, double dt, const ImuCorrector& imu) const {
+  NavRows R;
+  nav_rows(R, x, f, w, imu);
+  const int n = L_.n();
+  const int m = n - 9;
+  const int a0 = accel_first_, na = accel_count_, g0 = gyro_first_, ng = gyro_count_;
+
+  // T = Phi P, row block by row block (P is read, T written).
+  StateMatrix T(n, n);
+  T.middleRows<3>(0) = P.middleRows<3>(0) + dt * P.middleRows<3>(3);
+  T.middleRows<3>(3) = P.middleRows<3>(3) +
+                       dt * (R.G * P.middleRows<3>(0) - 2.0 * R.Om * P.middleRows<3>(3) +
+                             R.Fvpsi * P.middleRows<3>(6) + R.CJf.middleCols(a0, na) * P.middleRows(a0, na));
+  T.middleRows<3>(6) = P.middleRows<3>(6) +
+                       dt * (-R.Om * P.middleRows<3>(6) + R.CJw.middleCols(g0, ng) * P.middleRows(g0, ng));
+  StateVector d = StateVector::Ones(n);
+  for (int i = 9; i < n; ++i)
+    if (tau_inv_(i) > 0.0) d(i) = std::exp(-dt * tau_inv_(i));
+  T.bottomRows(m) = d.tail(m).asDiagonal() * P.bottomRows(m);
+
+  // P = T Phi^T, column block by column block.
+  P.middleCols<3>(0) = T.middleCols<3>(0) + dt * T.middleCols<3>(3);
+  P.middleCols<3>(3) = T.middleCols<3>(3) +
+                       dt * (T.middleCols<3>(0) * R.G.transpose() - 2.0 * T.middleCols<3>(3) * R.Om.transpose() +
+                             T.middleCols<3>(6) * R.Fvpsi.transpose() +
+                             T.middleCols(a0, na) * R.CJf.middleCols(a0, na).transpose());
+  P.middleCols<3>(6) = T.middleCols<3>(6) +
+                       dt * (-T.middleCols<3>(6) * R.Om.transpose() +
+                             T.middleCols(g0, ng) * R.CJw.middleCols(g0, ng).transpose());
+  P.rightCols(m) = T.rightCols(m) * d.tail(m).asDiagonal();
+
+  P.diagonal() += process_noise(dt);
+  P = 0.5 * (P + P.transpose()).eval();
+}
+
+void CovariancePropagator::transition(StateMatrix& Phi, const FilterState& x, const Eigen::Vector3d& f,
+                                      const Eigen::Vector3d& w, double dt, const ImuCorrector& imu) const {
+  NavRows R;
+  nav_rows(R, x, f, w, imu);
+  const int n = L_.n();
+  Phi.setIdentity(n, n);
+  Phi.block<3, 3>(0, 3) += dt * Eigen::Matrix3d::Identity();
+  Phi.block<3, 3>(3, 0) += dt * R.G;
+  Phi.block<3, 3>(3, 3) += -2.0 * dt * R.Om;
+  Phi.block<3, 3>(3, 6) += dt * R.Fvpsi;
+  Phi.block<3, 3>(6, 6) += -dt * R.Om;
+  Phi.middleRows<3>(3) += dt * R.CJf;
+  Phi.middleRows<3>(6) += dt * R.CJw;
+  for (int i = 9; i < n; ++i)
+    if (tau_inv_(i) > 0.0) Phi(i, i) = std::exp(-dt * tau_inv_(i));
+}
+
+}  // namespace navd
