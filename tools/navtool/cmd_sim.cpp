@@ -1,0 +1,47 @@
+// navtool sim: simulate a drive (or a static test) and write the sensor
+// files, the truth and a matching navd.toml (docs/simulator.md).
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "tools/navtool/commands.h"
+#include "tools/sim/scenario.h"
+#include "tools/sim/sim_writer.h"
+#include "tools/sim/simulator.h"
+
+namespace {
+
+struct Opts {
+  std::string scenario;
+  std::uint64_t seed = 1;
+  std::string out;
+  double duration_s = 0.0;
+  bool perfect = false;
+};
+
+int do_sim(const Opts& o) {
+  navd::sim::Scenario sc = navd::sim::load_scenario(o.scenario);
+  if (o.perfect) sc.perfect = true;
+  const navd::sim::Simulation sim = navd::sim::simulate(sc, o.seed, o.duration_s);
+  navd::sim::write_simulation(sim, o.out);
+  std::cout << navd::sim::summary(sim) << " Files written to " << o.out << ".\n";
+  return 0;
+}
+
+}  // namespace
+
+NAVTOOL_COMMAND([](CLI::App& app) {
+  auto* sub = app.add_subcommand("sim", "Simulate IMU, GPS and magnetometer data with truth");
+  auto opts = std::make_shared<Opts>();
+  std::string names;
+  for (const auto& n : navd::sim::builtin_scenario_names()) names += (names.empty() ? "" : ", ") + n;
+  sub->add_option("--scenario", opts->scenario, "built-in scenario (" + names + ") or a scenario TOML file")
+      ->required();
+  sub->add_option("--seed", opts->seed, "random seed (same seed, same data)")->capture_default_str();
+  sub->add_option("--out", opts->out, "output directory")->required();
+  sub->add_option("--duration", opts->duration_s, "simulated time in s (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--perfect", opts->perfect, "error-free sensors: no biases, noise or distortion");
+  navd::tool::set_action(sub, [opts] { return do_sim(*opts); });
+});

@@ -1,0 +1,298 @@
+#include "tools/sim/scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+#include "filter/rotation.h"
+#include "tools/sim/builtin_scenarios.h"
+
+namespace navd::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kG = 9.80665;
+
+// Reads the keys of one table, remembering which were used, so that every
+// key left over (a typo, a key of another section) is reported as unknown.
+class TableReader {
+ public:
+  TableReader(const toml::table& t, std::string prefix, const std::string& source)
+      : t_(t), prefix_(std::move(prefix)), source_(source) {}
+
+  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& why) const {
+    const auto line = n ? n->source().begin.line : t_.source().begin.line;
+    throw std::runtime_error(source_ + ":" + std::to_string(line) + ": " + prefix_ + key + ": " + why);
+  }
+
+  const toml::node* get(const std::string& key) {
+    used_.insert(key);
+    return t_.get(key);
+  }
+
+  double number(const std::string& key, double def) {
+    const toml::node* n = get(key);
+    if (!n) return def;
+    if (!n->is_number()) fail(n, key, "expected a number");
+    const double v = n->value<double>().value();
+    if (!std::isfinite(v)) fail(n, key, "expected a finite number");
+    return v;
+  }
+
+  double non_negative(const std::string& key, double def) {
+    const double v = number(key, def);
+    if (v < 0.0) fail(t_.get(key), key, "must not be negative");
+    return v;
+  }
+
+  double positive(const std::string& key, double def) {
+    const double v = number(key, def);
+    if (!(v > 0.0)) fail(t_.get(key), key, "must be positive");
+    return v;
+  }
+
+  bool boolean(const std::string& key, bool def) {
+    const toml::node* n = get(key);
+    if (!n) return def;
+    if (!n->is_boolean()) fail(n, key, "expected true or false");
+    return n->value<bool>().value();
+  }
+
+  std::string string(const std::string& key, const std::string& def) {
+    const toml::node* n = get(key);
+    if (!n) return def;
+    if (!n->is_string()) fail(n, key, "expected a string");
+    return n->value<std::string>().value();
+  }
+
+  Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& def) {
+    const toml::node* n = get(key);
+    if (!n) return def;
+    return as_vector3(n, key);
+  }
+
+  Eigen::Matrix3d matrix3(const std::string& key, const Eigen::Matrix3d& def) {
+    const toml::node* n = get(key);
+    if (!n) return def;
+    const toml::array* rows = n->as_array();
+    if (!rows || rows->size() != 3) fail(n, key, "expected three rows of three numbers");
+    Eigen::Matrix3d M;
+    for (int i = 0; i < 3; ++i) M.row(i) = as_vector3(rows->get(i), key).transpose();
+    return M;
+  }
+
+  const toml::table* table(const std::string& key) {
+    const toml::node* n = get(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(n, key, "expected a table [" + prefix_ + key + "]");
+    return n->as_table();
+  }
+
+  /// Throws for the first key of the table that was never asked for.
+  void finish() const {
+    for (const auto& [k, n] : t_) {
+      const std::string key(k.str());
+      if (!used_.count(key)) fail(&n, key, "unknown key");
+    }
+  }
+
+ private:
+  Eigen::Vector3d as_vector3(const toml::node* n, const std::string& key) const {
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 3) fail(n, key, "expected an array of three numbers");
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      const toml::node* e = a->get(i);
+      if (!e->is_number()) fail(e, key, "expected an array of three numbers");
+      v(i) = e->value<double>().value();
+    }
+    return v;
+  }
+
+  const toml::table& t_;
+  std::string prefix_;
+  const std::string& source_;
+  std::set<std::string> used_;
+};
+
+void read_site(TableReader r, Scenario& s) {
+  Geodetic& o = s.motion.origin;
+  o.lat_rad = r.number("lat_deg", o.lat_rad / kDeg) * kDeg;
+  o.lon_rad = r.number("lon_deg", o.lon_rad / kDeg) * kDeg;
+  o.h_m = r.number("h_m", o.h_m);
+  if (std::abs(o.lat_rad) > 89.0 * kDeg) r.fail(nullptr, "lat_deg", "must lie within +-89 deg");
+  s.motion.initial_yaw_rad = r.number("initial_yaw_deg", s.motion.initial_yaw_rad / kDeg) * kDeg;
+  r.finish();
+}
+
+void read_imu(TableReader r, const std::string& source, ImuLevels& m, TemperatureLevels& tl) {
+  constexpr double kDegPerH = kDeg / 3600.0;
+  m.rate_hz = r.positive("rate_hz", m.rate_hz);
+  m.gyro_bias_radps = r.non_negative("gyro_bias_deg_per_h", m.gyro_bias_radps / kDegPerH) * kDegPerH;
+  m.accel_bias_mps2 = r.non_negative("accel_bias_mg", m.accel_bias_mps2 / 1e-3 / kG) * 1e-3 * kG;
+  m.gyro_bias_instability_radps =
+      r.non_negative("gyro_bias_instability_deg_per_h", m.gyro_bias_instability_radps / kDegPerH) *
+      kDegPerH;
+  m.accel_bias_instability_mps2 =
+      r.non_negative("accel_bias_instability_mg", m.accel_bias_instability_mps2 / 1e-3 / kG) * 1e-3 * kG;
+  m.bias_tau_s = r.positive("bias_tau_s", m.bias_tau_s);
+  m.gyro_arw_rad_per_sqrts =
+      r.non_negative("gyro_arw_deg_per_sqrt_h", m.gyro_arw_rad_per_sqrts / kDeg * 60.0) * kDeg / 60.0;
+  m.accel_vrw_mps_per_sqrts =
+      r.non_negative("accel_vrw_mps_per_sqrt_h", m.accel_vrw_mps_per_sqrts * 60.0) / 60.0;
+  m.accel_scale_sigma = r.non_negative("accel_scale_ppm", m.accel_scale_sigma * 1e6) * 1e-6;
+  m.accel_nonorth_sigma = r.non_negative("accel_nonorth_urad", m.accel_nonorth_sigma * 1e6) * 1e-6;
+  m.gyro_scale_sigma = r.non_negative("gyro_scale_ppm", m.gyro_scale_sigma * 1e6) * 1e-6;
+  m.gyro_misalign_sigma = r.non_negative("gyro_misalign_urad", m.gyro_misalign_sigma * 1e6) * 1e-6;
+  if (const toml::table* t = r.table("temperature")) {
+    TableReader tr(*t, "imu.temperature.", source);
+    tl.initial_C = tr.number("initial_C", tl.initial_C);
+    tl.warmup_C = tr.number("warmup_C", tl.warmup_C);
+    tl.warmup_tau_s = tr.positive("warmup_tau_s", tl.warmup_tau_s);
+    tl.sensor_sigma_C = tr.non_negative("sensor_sigma_C", tl.sensor_sigma_C);
+    tl.reference_C = tr.number("reference_C", tl.reference_C);
+    tl.accel_coeff = tr.matrix3("accel_coeff_mps2", tl.accel_coeff);
+    tr.finish();
+  }
+  r.finish();
+}
+
+void read_gps(TableReader r, GpsLevels& g) {
+  g.rate_hz = r.positive("rate_hz", g.rate_hz);
+  g.lever_arm_b_m = r.vector3("lever_arm_b_m", g.lever_arm_b_m);
+  g.sigma_horizontal_m = r.non_negative("sigma_horizontal_m", g.sigma_horizontal_m);
+  g.sigma_vertical_m = r.non_negative("sigma_vertical_m", g.sigma_vertical_m);
+  g.sigma_velocity_mps = r.non_negative("sigma_velocity_mps", g.sigma_velocity_mps);
+  g.latency_s = r.non_negative("latency_s", g.latency_s);
+  const double fix = r.number("fix", g.fix);
+  if (fix != 1 && fix != 2 && fix != 4 && fix != 5) r.fail(nullptr, "fix", "must be 1, 2, 4 or 5");
+  g.fix = static_cast<int>(fix);
+  r.finish();
+}
+
+void read_mag(TableReader r, MagLevels& m) {
+  m.rate_hz = r.positive("rate_hz", m.rate_hz);
+  const Eigen::Vector3d rpy = r.vector3("mag_to_body_rpy_deg", C_b_n_to_euler(m.C_m_b) / kDeg) * kDeg;
+  m.C_m_b = euler_to_C_b_n(rpy(0), rpy(1), rpy(2));
+  m.hard_iron_nT = r.vector3("hard_iron_nT", m.hard_iron_nT);
+  m.soft_iron = r.matrix3("soft_iron", m.soft_iron);
+  if (std::abs(m.soft_iron.determinant()) < 0.1) {
+    r.fail(nullptr, "soft_iron", "is (nearly) singular: determinant below 0.1");
+  }
+  m.noise_nT = r.non_negative("noise_nT", m.noise_nT);
+  m.model_error_nT = r.non_negative("model_error_nT", m.model_error_nT);
+  r.finish();
+}
+
+// Reads the [[segment]] list; a target left out keeps the previous segment's.
+std::vector<Segment> read_segments(const toml::node* list, const std::string& source) {
+  const toml::array* a = list->as_array();
+  if (!a || !a->is_array_of_tables()) {
+    throw std::runtime_error(source + ":" + std::to_string(list->source().begin.line) +
+                             ": segment: expected [[segment]] tables");
+  }
+  std::vector<Segment> out;
+  Segment prev;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    TableReader r(*a->get(i)->as_table(), "segment[" + std::to_string(i + 1) + "].", source);
+    Segment s = prev;
+    s.duration_s = r.positive("duration_s", 0.0);
+    s.ramp_s = r.positive("ramp_s", std::min(2.0, 0.5 * s.duration_s));
+    if (s.ramp_s > 0.5 * s.duration_s) r.fail(nullptr, "ramp_s", "must not exceed duration_s / 2");
+    s.speed_mps = r.non_negative("speed_mps", prev.speed_mps);
+    s.yaw_change_rad = r.number("yaw_change_deg", 0.0) * kDeg;
+    s.grade_rad = r.number("grade_deg", prev.grade_rad / kDeg) * kDeg;
+    s.pitch_rad = r.number("pitch_deg", prev.pitch_rad / kDeg) * kDeg;
+    s.roll_rad = r.number("roll_deg", prev.roll_rad / kDeg) * kDeg;
+    for (const double angle : {s.grade_rad, s.pitch_rad, s.roll_rad}) {
+      if (std::abs(angle) > 80.0 * kDeg) r.fail(nullptr, "", "grade, pitch and roll must stay within +-80 deg");
+    }
+    s.label = r.string("label", "");
+    r.finish();
+    out.push_back(s);
+    prev = s;
+  }
+  return out;
+}
+
+const BuiltinScenario* find_builtin(const std::string& name) {
+  for (const auto& b : builtin_scenarios()) {
+    if (b.name == name) return &b;
+  }
+  return nullptr;
+}
+
+Scenario parse(std::string_view text, const std::string& source, bool allow_motion_ref) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw std::runtime_error(source + ":" + std::to_string(e.source().begin.line) + ": " +
+                             std::string(e.description()));
+  }
+  Scenario s;
+  s.motion.origin = {52.0 * kDeg, 4.37 * kDeg, 45.0};
+  TableReader r(root, "", source);
+  s.name = r.string("name", "");
+  s.description = r.string("description", "");
+  s.duration_s = r.non_negative("duration_s", 0.0);
+  s.decimal_year = r.number("decimal_year", s.decimal_year);
+  s.perfect = r.boolean("perfect", false);
+  if (const toml::table* t = r.table("site")) read_site(TableReader(*t, "site.", source), s);
+  if (const toml::table* t = r.table("imu")) read_imu(TableReader(*t, "imu.", source), source, s.imu, s.temperature);
+  if (const toml::table* t = r.table("gps")) read_gps(TableReader(*t, "gps.", source), s.gps);
+  if (const toml::table* t = r.table("mag")) read_mag(TableReader(*t, "mag.", source), s.mag);
+
+  const std::string motion_ref = r.string("motion", "");
+  const toml::node* segments = r.get("segment");
+  if (!motion_ref.empty()) {
+    const BuiltinScenario* b = allow_motion_ref ? find_builtin(motion_ref) : nullptr;
+    if (!b) r.fail(root.get("motion"), "motion", "not a built-in scenario without its own `motion` key");
+    if (segments) r.fail(segments, "motion", "give either `motion` or [[segment]] tables, not both");
+    const Scenario base = parse(b->text, "builtin:" + b->name, false);
+    s.motion.segments = base.motion.segments;
+    if (!root.get("site") || !root["site"]["initial_yaw_deg"]) {
+      s.motion.initial_yaw_rad = base.motion.initial_yaw_rad;
+    }
+  } else if (segments) {
+    s.motion.segments = read_segments(segments, source);
+  } else {
+    r.fail(nullptr, "segment", "the scenario has no motion: add [[segment]] tables or `motion`");
+  }
+  r.finish();
+  if (s.name.empty()) s.name = source;
+  return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& source) {
+  return parse(text, source, true);
+}
+
+Scenario load_scenario(const std::string& name_or_path) {
+  if (const BuiltinScenario* b = find_builtin(name_or_path)) {
+    return parse_scenario(b->text, "builtin:" + b->name);
+  }
+  std::ifstream in(name_or_path, std::ios::binary);
+  if (!in) {
+    std::string names;
+    for (const auto& n : builtin_scenario_names()) names += (names.empty() ? "" : ", ") + n;
+    throw std::runtime_error("scenario '" + name_or_path + "': neither a built-in scenario (" + names +
+                             ") nor a readable file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), name_or_path);
+}
+
+std::vector<std::string> builtin_scenario_names() {
+  std::vector<std::string> names;
+  for (const auto& b : builtin_scenarios()) names.push_back(b.name);
+  return names;
+}
+
+}  // namespace navd::sim

@@ -1,0 +1,89 @@
+#include "tools/sim/sim_writer.h"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "filter/earth.h"
+#include "filter/rotation.h"
+#include "tools/io/csv_writer.h"
+#include "tools/io/gps_csv.h"
+#include "tools/io/imu_csv.h"
+#include "tools/io/mag_csv.h"
+#include "tools/io/nav_table.h"
+
+namespace navd::sim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+void write_truth(const std::string& path, const std::vector<NavState>& truth,
+                 const std::string& comment) {
+  io::CsvWriter out(path, io::column_specs(io::nav_columns()), comment);
+  for (const NavState& s : truth) {
+    const Geodetic g = earth::ecef_to_geodetic(s.r_e_m);
+    const Eigen::Matrix3d C_e_n = earth::C_n_e(g.lat_rad, g.lon_rad).transpose();
+    const Eigen::Vector3d v_n = C_e_n * s.v_e_mps;
+    const Eigen::Vector3d rpy = C_b_n_to_euler(C_e_n * s.q_b_e.toRotationMatrix()) * kRadToDeg;
+    const double row[] = {ns_to_s(s.t_ns), g.lat_rad * kRadToDeg, g.lon_rad * kRadToDeg, g.h_m,
+                          v_n.x(), v_n.y(), v_n.z(), rpy.x(), rpy.y(), rpy.z()};
+    out.write_row(row);
+  }
+  out.close();
+}
+
+void write_sensor_truth(const std::string& path, const std::vector<SensorTruth>& truth,
+                        const std::string& comment) {
+  io::CsvWriter out(path, io::column_specs(truth_sensor_columns()), comment);
+  std::vector<double> row;
+  for (const SensorTruth& s : truth) {
+    const ImuErrors& e = s.errors;
+    row.assign({ns_to_s(s.t_ns)});
+    for (const auto* v : {&e.b_a_mps2, &e.b_g_radps, &e.s_a, &e.n_a, &e.s_g}) {
+      row.insert(row.end(), v->data(), v->data() + 3);
+    }
+    row.insert(row.end(), e.a_g.data(), e.a_g.data() + 6);
+    row.insert(row.end(), s.temp_a_C.data(), s.temp_a_C.data() + 3);
+    out.write_row(row);
+  }
+  out.close();
+}
+
+}  // namespace
+
+const std::vector<std::string>& truth_sensor_columns() {
+  static const std::vector<std::string> c = {
+      "t_s",
+      "bias_ax_mps2", "bias_ay_mps2", "bias_az_mps2",
+      "bias_gx_radps", "bias_gy_radps", "bias_gz_radps",
+      "scale_ax", "scale_ay", "scale_az",
+      "nonorth_a_yx", "nonorth_a_zx", "nonorth_a_zy",
+      "scale_gx", "scale_gy", "scale_gz",
+      "misalign_g_xy", "misalign_g_xz", "misalign_g_yx",
+      "misalign_g_yz", "misalign_g_zx", "misalign_g_zy",
+      "temp_ax_C", "temp_ay_C", "temp_az_C"};
+  return c;
+}
+
+void write_simulation(const Simulation& sim, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create the directory: " + ec.message());
+  const std::string comment = "navtool sim --scenario " + sim.scenario.name + " --seed " +
+                              std::to_string(sim.seed) + (sim.scenario.perfect ? " (error-free)" : "");
+  const auto path = [&dir](const char* name) { return (std::filesystem::path(dir) / name).string(); };
+  io::write_imu_csv(path("imu.csv"), sim.imu, comment);
+  io::write_gps_csv(path("gps.csv"), sim.gps, comment);
+  io::write_mag_csv(path("mag.csv"), sim.mag, comment);
+  write_truth(path("truth.csv"), sim.truth, comment + ": true IMU-centre trajectory");
+  write_sensor_truth(path("truth_sensors.csv"), sim.sensor_truth, comment + ": true sensor errors");
+
+  const std::string toml_path = path("navd.toml");
+  std::ofstream toml(toml_path, std::ios::binary);
+  toml << "# " << comment << ": the filter configuration matching the simulated sensors\n"
+       << to_toml(sim.config);
+  toml.close();
+  if (!toml) throw std::runtime_error(toml_path + ": cannot write the file");
+}
+
+}  // namespace navd::sim

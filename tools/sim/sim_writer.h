@@ -1,0 +1,23 @@
+// Writes a Simulation as the files of docs/formats.md: imu.csv, gps.csv,
+// mag.csv, truth.csv, truth_sensors.csv, and navd.toml (docs/config.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tools/sim/simulator.h"
+
+namespace navd::sim {
+
+/// The columns of truth_sensors.csv: t_s, the total accelerometer biases
+/// (bias_a{x,y,z}_mps2), gyro biases (bias_g{x,y,z}_radps), accelerometer
+/// scale deviations and non-orthogonality, gyro scale deviations and
+/// misalignments (dimensionless, the order of filter/imu_error_model.h), and
+/// the true accelerometer temperatures temp_a{x,y,z}_C.
+const std::vector<std::string>& truth_sensor_columns();
+
+/// Creates DIR (and parents) and writes all files into it; throws
+/// std::runtime_error naming the file that could not be written.
+void write_simulation(const Simulation& sim, const std::string& dir);
+
+}  // namespace navd::sim

@@ -1,0 +1,158 @@
+#include "tools/sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "filter/earth.h"
+#include "filter/magnetic_field.h"
+#include "filter/rotation.h"
+#include "tools/sim/gps_model.h"
+#include "tools/sim/imu_model.h"
+#include "tools/sim/mag_model.h"
+#include "tools/sim/trajectory.h"
+
+namespace navd::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A configured level, or the filter's default where the scenario has none
+// (a zero noise level would make the filter's covariance singular).
+double level_or(double level, double fallback) { return level > 0.0 ? level : fallback; }
+
+NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& mag) {
+  NavdConfig c;
+  c.source = "navtool sim --scenario " + sc.name;
+  FilterConfig& f = c.filter;
+  ImuConfig& i = f.imu;
+  const ImuLevels& l = sc.imu;
+  i.rate_hz = l.rate_hz;
+  i.data = ImuData::Rate;
+  i.gyro_arw_rad_per_sqrts = level_or(l.gyro_arw_rad_per_sqrts, i.gyro_arw_rad_per_sqrts);
+  i.accel_vrw_mps_per_sqrts = level_or(l.accel_vrw_mps_per_sqrts, i.accel_vrw_mps_per_sqrts);
+  // Over runs much shorter than tau the Gauss-Markov instability is a random
+  // walk of rate sigma sqrt(2/tau) on top of the constant turn-on bias.
+  const double rw = std::sqrt(2.0 / l.bias_tau_s);
+  i.bias_process = BiasProcess::RandomWalk;
+  i.gyro_bias_sigma_radps = level_or(l.gyro_bias_radps, i.gyro_bias_sigma_radps);
+  i.accel_bias_sigma_mps2 = level_or(l.accel_bias_mps2, i.accel_bias_sigma_mps2);
+  i.gyro_bias_process = level_or(l.gyro_bias_instability_radps * rw, i.gyro_bias_process);
+  i.accel_bias_process = level_or(l.accel_bias_instability_mps2 * rw, i.accel_bias_process);
+  f.states.accel_scale = l.accel_scale_sigma > 0.0;
+  f.states.accel_nonorth = l.accel_nonorth_sigma > 0.0;
+  f.states.gyro_scale = l.gyro_scale_sigma > 0.0;
+  f.states.gyro_misalign = l.gyro_misalign_sigma > 0.0;
+  i.accel_scale_sigma = level_or(l.accel_scale_sigma, i.accel_scale_sigma);
+  i.accel_nonorth_sigma = level_or(l.accel_nonorth_sigma, i.accel_nonorth_sigma);
+  i.gyro_scale_sigma = level_or(l.gyro_scale_sigma, i.gyro_scale_sigma);
+  i.gyro_misalign_sigma = level_or(l.gyro_misalign_sigma, i.gyro_misalign_sigma);
+  i.thermal = imu.thermal();
+  i.temp_sensor_sigma_C = level_or(sc.temperature.sensor_sigma_C, i.temp_sensor_sigma_C);
+  f.states.accel_temp = i.thermal.order > 0 && sc.temperature.warmup_C != 0.0;
+
+  f.gps.lever_arm_b_m = sc.gps.lever_arm_b_m;
+  f.filter.delay_horizon_s = std::max(f.filter.delay_horizon_s, sc.gps.latency_s + 0.1);
+
+  f.mag.mode = MagMode::Vector;
+  f.mag.C_m_b = sc.mag.C_m_b;
+  f.mag.soft_iron = mag.soft_iron();
+  f.mag.hard_iron_nT = mag.hard_iron_nT();
+  f.mag.sigma_nT = level_or(std::hypot(sc.mag.noise_nT, sc.mag.model_error_nT), f.mag.sigma_nT);
+  f.mag_model_name = "wmm2025";
+  f.decimal_year = sc.decimal_year;
+  return c;
+}
+
+// Epoch k of a sensor at rate_hz, on the integer-nanosecond time base.
+std::int64_t epoch_ns(std::int64_t k, double rate_hz) {
+  return static_cast<std::int64_t>(std::llround(static_cast<double>(k) * 1e9 / rate_hz));
+}
+
+template <class Model, class Sample>
+void sample_sensor(const Trajectory& traj, double rate_hz, double duration_s, Model& model,
+                   std::vector<Sample>& out) {
+  const std::int64_t end_ns = s_to_ns(duration_s);
+  out.reserve(static_cast<std::size_t>(duration_s * rate_hz) + 1);
+  for (std::int64_t k = 0;; ++k) {
+    const std::int64_t t_ns = epoch_ns(k, rate_hz);
+    if (t_ns > end_ns) break;
+    out.push_back(model.sample(traj.at(ns_to_s(t_ns))));
+  }
+}
+
+}  // namespace
+
+Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duration_s) {
+  Simulation sim;
+  sim.scenario = scenario;
+  sim.seed = seed;
+  const Trajectory traj(scenario.motion);
+  sim.duration_s = duration_s > 0.0            ? duration_s
+                   : scenario.duration_s > 0.0 ? scenario.duration_s
+                                               : traj.motion_duration_s();
+
+  FilterConfig reference_cfg;
+  reference_cfg.decimal_year = scenario.decimal_year;
+  ImuModel imu(scenario.imu, scenario.temperature, scenario.perfect, seed);
+  GpsModel gps(scenario.gps, scenario.perfect, seed);
+  MagModel mag(scenario.mag, scenario.perfect, MagneticReference::from_config(reference_cfg),
+               scenario.decimal_year, seed);
+  sim.mag_model_error_n_nT = mag.model_error_n_nT();
+  sim.config = make_config(scenario, imu, mag);
+
+  const std::int64_t end_ns = s_to_ns(sim.duration_s);
+  const auto keep_every = std::max<std::int64_t>(
+      1, std::llround(scenario.imu.rate_hz / kSensorTruthRate_hz));
+  const auto n_imu = static_cast<std::size_t>(sim.duration_s * scenario.imu.rate_hz) + 1;
+  sim.imu.reserve(n_imu);
+  sim.truth.reserve(n_imu);
+  for (std::int64_t k = 0;; ++k) {
+    const std::int64_t t_ns = epoch_ns(k, scenario.imu.rate_hz);
+    if (t_ns > end_ns) break;
+    const TruthState st = traj.at(ns_to_s(t_ns));
+    sim.imu.push_back(imu.sample(st));
+    sim.truth.push_back({t_ns, st.r_e_m, st.v_e_mps, Eigen::Quaterniond(st.C_b_e).normalized()});
+    if (k % keep_every == 0) sim.sensor_truth.push_back({t_ns, imu.errors(), imu.temperature_C()});
+  }
+  sample_sensor(traj, scenario.gps.rate_hz, sim.duration_s, gps, sim.gps);
+  sample_sensor(traj, scenario.mag.rate_hz, sim.duration_s, mag, sim.mag);
+  return sim;
+}
+
+std::string summary(const Simulation& sim) {
+  const Scenario& sc = sim.scenario;
+  double path_m = 0.0, max_speed = 0.0, h_min = 1e300, h_max = -1e300;
+  for (std::size_t k = 0; k < sim.truth.size(); ++k) {
+    if (k > 0) path_m += (sim.truth[k].r_e_m - sim.truth[k - 1].r_e_m).norm();
+    max_speed = std::max(max_speed, sim.truth[k].v_e_mps.norm());
+    const double h = earth::ecef_to_geodetic(sim.truth[k].r_e_m).h_m;
+    h_min = std::min(h_min, h);
+    h_max = std::max(h_max, h);
+  }
+  const Geodetic& o = sc.motion.origin;
+  const Eigen::Vector3d& hi = sim.config.filter.mag.hard_iron_nT;
+  char buf[1600];
+  std::snprintf(
+      buf, sizeof buf,
+      "Simulated scenario '%s' with seed %llu%s: %.1f s at %.4f N %.4f E %.1f m (year %.2f); "
+      "path %.0f m, top speed %.1f m/s, height range %.2f m. IMU %zu samples at %.0f Hz "
+      "(gyro bias %.2f deg/h, ARW %.3f deg/sqrt(h), accel bias %.2f mg, VRW %.3f m/s/sqrt(h), "
+      "temperature %.1f -> %.1f C); GPS %zu fixes at %.0f Hz (lever arm [%.2f %.2f %.2f] m, "
+      "sigma %.3f/%.3f m, %.3f m/s, latency %.3f s); magnetometer %zu samples at %.0f Hz "
+      "(hard iron [%.0f %.0f %.0f] nT, noise %.0f nT, model error %.0f nT).",
+      sc.name.c_str(), static_cast<unsigned long long>(sim.seed),
+      sc.perfect ? " (error-free sensors)" : "", sim.duration_s, o.lat_rad / kDeg,
+      o.lon_rad / kDeg, o.h_m, sc.decimal_year, path_m, max_speed, h_max - h_min, sim.imu.size(),
+      sc.imu.rate_hz, sc.imu.gyro_bias_radps / kDeg * 3600.0,
+      sc.imu.gyro_arw_rad_per_sqrts / kDeg * 60.0, sc.imu.accel_bias_mps2 / 9.80665e-3,
+      sc.imu.accel_vrw_mps_per_sqrts * 60.0, sim.sensor_truth.front().temp_a_C.x(),
+      sim.sensor_truth.back().temp_a_C.x(), sim.gps.size(), sc.gps.rate_hz,
+      sc.gps.lever_arm_b_m.x(), sc.gps.lever_arm_b_m.y(), sc.gps.lever_arm_b_m.z(),
+      sc.gps.sigma_horizontal_m, sc.gps.sigma_vertical_m, sc.gps.sigma_velocity_mps,
+      sc.gps.latency_s, sim.mag.size(), sc.mag.rate_hz, hi.x(), hi.y(), hi.z(),
+      sc.perfect ? 0.0 : sc.mag.noise_nT, sc.perfect ? 0.0 : sc.mag.model_error_nT);
+  return buf;
+}
+
+}  // namespace navd::sim
