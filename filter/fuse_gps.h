@@ -36,7 +36,7 @@ class GpsVelocityModel final : public MeasurementModel {
  public:
   GpsVelocityModel(const StateLayout& L, const ImuCorrector& imu) : L_(L), imu_(imu) {}
   /// z: antenna velocity (m/s, ECEF) with covariance R_e; raw: the IMU sample
-  /// at the state's time (its rate gives the lever-arm rotation term);
+  /// at the state's time as rates (its rate gives the lever-arm rotation term);
   /// a_e: the state's acceleration (m/s^2, ECEF), for dt and the time offset.
   void set(const Eigen::Vector3d& v_a_e_mps, const Eigen::Matrix3d& R_e, double dt_s, const ImuSample& raw,
            const Eigen::Vector3d& a_e_mps2) {
@@ -44,7 +44,6 @@ class GpsVelocityModel final : public MeasurementModel {
     R_ = R_e;
     dt_ = dt_s;
     raw_ = raw;
-    raw_.increments = false;
     a_e_ = a_e_mps2;
   }
   MeasType type() const override { return MeasType::GpsVel; }

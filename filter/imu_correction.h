@@ -16,6 +16,16 @@ namespace navd {
 
 using RowBlock3 = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxStates>;
 
+/// The sample as rates: increments divided by their interval dt_s.
+inline ImuSample as_rate(const ImuSample& s, double dt_s) {
+  if (!s.increments) return s;
+  ImuSample r = s;
+  r.w_ib_b_radps /= dt_s;
+  r.f_b_mps2 /= dt_s;
+  r.increments = false;
+  return r;
+}
+
 class ImuCorrector {
  public:
   /// With the accelerometer-temperature states on, the thermal model is

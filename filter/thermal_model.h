@@ -12,6 +12,8 @@
 #include <Eigen/Dense>
 #include <array>
 
+#include "filter/samples.h"
+
 namespace navd {
 
 struct ThermalModel {
@@ -43,5 +45,13 @@ struct ThermalModel {
     return s;
   }
 };
+
+/// Removes the thermal bias from a sample by its own temperature readings:
+/// the compensation used when the filter does not carry temperature states.
+/// Samples without temperatures are left as they are.
+inline void compensate_thermal(ImuSample& s, const ThermalModel& m, double dt_s) {
+  if (!s.has_temperature || m.order == 0) return;
+  s.f_b_mps2 -= (s.increments ? dt_s : 1.0) * m.bias(s.temp_a_C);
+}
 
 }  // namespace navd

@@ -1,0 +1,119 @@
+#include "filter/alignment.h"
+
+#include "filter/earth.h"
+#include "filter/magnetic_field.h"
+#include "filter/rotation.h"
+
+namespace navd {
+
+Aligner::Aligner(const FilterConfig& cfg, const StateLayout& L, const MagneticReference* mag_ref)
+    : cfg_(cfg), L_(L), mag_ref_(mag_ref) {}
+
+void Aligner::add_imu(const ImuSample& s, bool is_static) {
+  last_t_ns_ = s.t_ns;
+  if (s.has_temperature) {
+    have_temp_ = true;
+    temp_C_ = s.temp_a_C;
+  }
+  if (!is_static) {
+    static_since_ns_ = -1;
+    sum_f_.setZero();
+    sum_B_.setZero();
+    n_f_ = n_B_ = 0;
+    return;
+  }
+  if (static_since_ns_ < 0) static_since_ns_ = s.t_ns;
+  // Increments are levelled like rates: only the direction of f matters.
+  sum_f_ += s.f_b_mps2;
+  ++n_f_;
+}
+
+void Aligner::add_mag(const Eigen::Vector3d& B_b_nT) {
+  if (static_since_ns_ < 0) return;
+  sum_B_ += B_b_nT;
+  ++n_B_;
+}
+
+void Aligner::add_gps(const GpsSample& g) {
+  gps_ = g;
+  have_gps_ = true;
+}
+
+void Aligner::initial_covariance(const Eigen::Matrix3d& C_n_e, double rp_sigma, StateMatrix& P) const {
+  const AlignConfig& a = cfg_.align;
+  const ImuConfig& imu = cfg_.imu;
+  P.setZero(L_.n(), L_.n());
+  const auto var = [&](Block b, double sigma) {
+    if (L_.has(b)) P.diagonal().segment(L_.at(b), block_size(b)).setConstant(sigma * sigma);
+  };
+  var(Block::Pos, a.position_sigma_m);
+  var(Block::Vel, a.velocity_sigma_mps);
+  const Eigen::Vector3d att_var(rp_sigma * rp_sigma, rp_sigma * rp_sigma, a.heading_sigma_rad * a.heading_sigma_rad);
+  P.block<3, 3>(L_.at(Block::Att), L_.at(Block::Att)) = C_n_e * att_var.asDiagonal() * C_n_e.transpose();
+  var(Block::AccelBias, imu.accel_bias_sigma_mps2);
+  var(Block::GyroBias, imu.gyro_bias_sigma_radps);
+  var(Block::AccelScale, imu.accel_scale_sigma);
+  var(Block::AccelNonorth, imu.accel_nonorth_sigma);
+  var(Block::GyroScale, imu.gyro_scale_sigma);
+  var(Block::GyroMisalign, imu.gyro_misalign_sigma);
+  var(Block::AccelTemp, imu.temp_initial_sigma_C);
+  var(Block::MagBias, cfg_.mag.bias_sigma_nT);
+  var(Block::LeverArm, cfg_.gps.lever_arm_sigma_m);
+  var(Block::GpsTimeOffset, cfg_.gps.time_offset_sigma_s);
+}
+
+bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
+  if (!have_gps_ || t_ns - gps_.t_ns > 1'000'000'000) return false;
+  const AlignConfig& a = cfg_.align;
+  const Geodetic g{gps_.lat_rad, gps_.lon_rad, gps_.h_m};
+  const Eigen::Matrix3d C_n_e = earth::C_n_e(g.lat_rad, g.lon_rad);
+  const double speed = gps_.has_velocity ? gps_.v_n_mps.head<2>().norm() : 0.0;
+
+  const bool use_mag = cfg_.mag.mode != MagMode::Off && mag_ref_ != nullptr && n_B_ > 0;
+  const bool static_ready = static_since_ns_ >= 0 && n_f_ > 0 &&
+                            ns_to_s(last_t_ns_ - static_since_ns_) >= a.static_duration_s && use_mag;
+  const bool motion_ready = gps_.has_velocity && speed >= a.min_speed_mps;
+  const bool want_static = a.mode != AlignMode::InMotion;
+  const bool want_motion = a.mode != AlignMode::Static;
+
+  Eigen::Matrix3d C_b_n;
+  Eigen::Vector3d v_n = Eigen::Vector3d::Zero();
+  double rp_sigma = a.roll_pitch_sigma_rad;
+  if (want_static && static_ready) {
+    const Eigen::Vector3d f = sum_f_ / n_f_;
+    const double roll = std::atan2(-f.y(), -f.z());
+    const double pitch = std::atan2(f.x(), std::hypot(f.y(), f.z()));
+    const Eigen::Matrix3d C_level = euler_to_C_b_n(roll, pitch, 0.0);
+    const Eigen::Vector3d u = C_level * (sum_B_ / n_B_);
+    const Eigen::Vector3d B_ref_n = mag_ref_->field_n_nT(g, cfg_.decimal_year);
+    const double yaw = std::atan2(B_ref_n.y(), B_ref_n.x()) - std::atan2(u.y(), u.x());
+    C_b_n = euler_to_C_b_n(roll, pitch, wrap_pi(yaw));
+    method_ = "static";
+  } else if (want_motion && motion_ready) {
+    // Body x along the track; roll unobservable from velocity, so level with
+    // a wider sigma and let the accelerometers and GPS settle it.
+    const double yaw = std::atan2(gps_.v_n_mps.y(), gps_.v_n_mps.x());
+    const double pitch = std::atan2(-gps_.v_n_mps.z(), speed);
+    C_b_n = euler_to_C_b_n(0.0, pitch, yaw) * cfg_.imu.C_b_v;
+    v_n = gps_.v_n_mps;
+    rp_sigma = std::max(rp_sigma, 2.0 * M_PI / 180.0);
+    method_ = "in_motion";
+  } else {
+    return false;
+  }
+
+  x = FilterState{};
+  const Eigen::Matrix3d C_b_e = C_n_e * C_b_n;
+  x.nav.t_ns = t_ns;
+  x.nav.q_b_e = Eigen::Quaterniond(C_b_e).normalized();
+  x.lever_arm_b_m = cfg_.gps.lever_arm_b_m;
+  // The fix is up to a second old; carry it forward along the GPS velocity.
+  const double age = ns_to_s(t_ns - gps_.t_ns);
+  x.nav.r_e_m = earth::geodetic_to_ecef(g) + C_n_e * v_n * age - C_b_e * x.lever_arm_b_m;
+  x.nav.v_e_mps = C_n_e * v_n;
+  if (have_temp_) x.temp_a_C = temp_C_;
+  initial_covariance(C_n_e, rp_sigma, P);
+  return true;
+}
+
+}  // namespace navd

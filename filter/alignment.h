@@ -1,0 +1,53 @@
+// Initial alignment: roll and pitch by levelling the accelerometers at rest,
+// heading from the magnetometer (static), or heading and pitch from the GPS
+// velocity once the vehicle moves (in motion). Position from GPS; initial
+// covariance from the configuration.
+// Reference: Groves, 2nd ed., sec. 5.6 (levelling) and 6.1 (magnetic heading).
+#pragma once
+
+#include <cstdint>
+
+#include "filter/filter_config.h"
+#include "filter/filter_state.h"
+#include "filter/samples.h"
+
+namespace navd {
+
+class MagneticReference;
+
+class Aligner {
+ public:
+  /// mag_ref may be null when the magnetometer is off.
+  Aligner(const FilterConfig& cfg, const StateLayout& L, const MagneticReference* mag_ref);
+
+  /// A raw IMU sample (thermally compensated when the filter has no
+  /// temperature states) and whether the vehicle is at rest.
+  void add_imu(const ImuSample& s, bool is_static);
+  /// A calibrated magnetometer reading in body axes (nT).
+  void add_mag(const Eigen::Vector3d& B_b_nT);
+  void add_gps(const GpsSample& g);
+
+  /// Tries to align at time t_ns; on success writes the initial state and
+  /// covariance and returns true.
+  bool align(std::int64_t t_ns, FilterState& x, StateMatrix& P);
+
+  /// "static" or "in_motion": how the last alignment was made.
+  const char* method() const { return method_; }
+
+ private:
+  void initial_covariance(const Eigen::Matrix3d& C_n_e, double roll_pitch_sigma, StateMatrix& P) const;
+
+  FilterConfig cfg_;
+  StateLayout L_;
+  const MagneticReference* mag_ref_;
+  Eigen::Vector3d sum_f_ = Eigen::Vector3d::Zero(), sum_B_ = Eigen::Vector3d::Zero();
+  int n_f_ = 0, n_B_ = 0;
+  std::int64_t static_since_ns_ = -1, last_t_ns_ = 0;
+  bool have_gps_ = false;
+  GpsSample gps_;
+  bool have_temp_ = false;
+  Eigen::Vector3d temp_C_ = Eigen::Vector3d::Zero();
+  const char* method_ = "";
+};
+
+}  // namespace navd

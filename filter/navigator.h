@@ -1,0 +1,138 @@
+// The navigation filter as its users drive it: samples in, solutions out.
+//
+// Fusion runs on a delayed horizon (as PX4 EKF2 does): IMU samples wait in a
+// buffer of delay_horizon_s and the error-state filter processes each one
+// when it is that old, so GPS and magnetometer samples, which arrive late,
+// are fused at their own time of validity. An output predictor carries the
+// delayed estimate to the newest IMU sample through the buffered samples, with
+// the same mechanization, so between corrections it is exactly the state the
+// filter will reach.
+//
+// Time comes only from sample timestamps: a run is a deterministic function
+// of its inputs. Nothing here allocates after construction, throws, or
+// blocks; faults are counted and recovered from.
+#pragma once
+
+#include <memory>
+
+#include "filter/alignment.h"
+#include "filter/fuse_constraints.h"
+#include "filter/fuse_gps.h"
+#include "filter/fuse_mag.h"
+#include "filter/iekf.h"
+#include "filter/propagation.h"
+#include "filter/ring_buffer.h"
+#include "filter/solution.h"
+#include "filter/static_detector.h"
+
+namespace navd {
+
+class MagneticReference;
+
+/// Receives the filter's own linearization, step by step (for the
+/// observability Gramian of equation 4 and for tests).
+class LinearizationObserver {
+ public:
+  virtual ~LinearizationObserver() = default;
+  virtual void on_transition(std::int64_t t_ns, const StateMatrix& Phi) = 0;
+  /// H of the accepted measurements of one epoch, evaluated at the posterior.
+  virtual void on_measurement(std::int64_t t_ns, const JacobianMatrix& H, const MeasMatrix& R) = 0;
+};
+
+class Navigator {
+ public:
+  /// Validates cfg (throws std::invalid_argument naming the key). mag_ref
+  /// must outlive the navigator; it may be null when the magnetometer is off.
+  Navigator(const FilterConfig& cfg, const MagneticReference* mag_ref);
+  ~Navigator();
+  Navigator(const Navigator&) = delete;
+  Navigator& operator=(const Navigator&) = delete;
+
+  /// Raw IMU sample; samples must come in time order. Without temperature
+  /// states the sample must already be thermally compensated.
+  void push_imu(const ImuSample& s);
+  /// GPS solution; fused when the delayed horizon reaches its t_ns.
+  void push_gps(const GpsSample& g);
+  /// Raw magnetometer reading in magnetometer axes.
+  void push_mag(const MagSample& m);
+
+  bool aligned() const { return aligned_; }
+  NavStatus status() const;
+  /// The solution at the newest IMU sample; false while aligning.
+  bool solution(Solution& out) const;
+  const NavCounters& counters() const { return counters_; }
+  const StateLayout& layout() const { return L_; }
+  /// The delayed-horizon estimate and its covariance.
+  const FilterState& state() const { return x_; }
+  const StateMatrix& covariance() const { return P_; }
+  std::int64_t delay_horizon_ns() const { return horizon_ns_; }
+
+  /// Moves up to max pending update records (NIS log) to out; returns how many.
+  int drain_updates(UpdateRecord* out, int max);
+  void set_observer(LinearizationObserver* obs) { observer_ = obs; }
+
+ private:
+  void process_delayed(const ImuSample& s);
+  void predict(const ImuSample& s);
+  void fuse_epoch(const ImuSample& s);
+  int collect_gps(const ImuSample& s, const MeasurementModel** models, double* gates);
+  int collect_mag(const ImuSample& s, const MeasurementModel** models, double* gates);
+  int collect_constraints(const ImuSample& s, const MeasurementModel** models, double* gates);
+  void reset_to_gps(const GpsSample& g);
+  void record(std::int64_t t_ns, const UpdateStats& st);
+  bool healthy() const;
+  ImuIncrement increment(const FilterState& x, const ImuSample& prev, const ImuSample& cur) const;
+  void repropagate_output();
+  Eigen::Vector3d calibrated_mag_b(const MagSample& m) const;
+  const Eigen::Vector3d& reference_field_e(const Eigen::Vector3d& r_e_m, Eigen::Vector3d& B_ref_n);
+
+  FilterConfig cfg_;
+  StateLayout L_;
+  const MagneticReference* mag_ref_;
+  ImuCorrector imu_;
+  CovariancePropagator prop_;
+  IteratedUpdate iekf_;
+  StaticDetector static_;
+  Aligner aligner_;
+  std::int64_t horizon_ns_;
+  std::int64_t half_period_ns_;
+  Eigen::Matrix3d mag_cal_;  // C_m_b * soft_iron^-1
+
+  GpsPositionModel gps_pos_;
+  GpsVelocityModel gps_vel_;
+  MagVectorModel mag_vec_;
+  MagHeadingModel mag_head_;
+  ZuptModel zupt_;
+  ZaruModel zaru_;
+  NhcModel nhc_;
+  TemperatureModel temp_;
+  double gate_gps_pos_, gate_gps_vel_, gate_mag_vec_, gate_mag_head_, gate_nhc_;
+
+  RingBuffer<ImuSample> imu_buf_;  // not yet processed by the delayed filter
+  RingBuffer<GpsSample> gps_buf_;
+  RingBuffer<MagSample> mag_buf_;
+  RingBuffer<UpdateRecord> records_;
+
+  bool aligned_ = false;
+  bool have_prev_ = false;
+  ImuSample prev_;  // last sample processed by the delayed filter
+  FilterState x_;
+  StateMatrix P_;
+
+  NavState out_;        // output predictor at the newest sample
+  ImuSample out_prev_;  // newest sample
+  bool have_out_prev_ = false;
+  bool corrected_ = false;
+
+  std::int64_t last_mag_fused_ns_ = INT64_MIN, last_constraint_ns_ = INT64_MIN;
+  std::int64_t last_gps_ok_ns_ = INT64_MIN, first_gps_reject_ns_ = INT64_MIN, last_fault_ns_ = INT64_MIN;
+  std::int64_t last_reset_ns_ = INT64_MIN;
+  Eigen::Vector3d ref_r_e_m_ = Eigen::Vector3d::Constant(1e30), ref_B_e_ = Eigen::Vector3d::Zero(),
+                  ref_B_n_ = Eigen::Vector3d::Zero();
+  bool gps_in_epoch_ = false;
+  GpsSample epoch_gps_;
+  NavCounters counters_;
+  LinearizationObserver* observer_ = nullptr;
+};
+
+}  // namespace navd

@@ -1,0 +1,66 @@
+// What the filter hands out: the navigation solution at the output point,
+// its uncertainty, the estimated sensor errors, the status, and counters.
+#pragma once
+
+#include <Eigen/Dense>
+#include <cstdint>
+
+#include "filter/earth.h"
+#include "filter/filter_state.h"
+#include "filter/measurement.h"
+
+namespace navd {
+
+enum class NavStatus : int { Aligning = 0, Aided = 1, Coasting = 2, Degraded = 3 };
+
+const char* nav_status_name(NavStatus s);
+
+struct Solution {
+  std::int64_t t_ns = 0;
+  NavStatus status = NavStatus::Aligning;
+  Geodetic position;                                 // of the output point
+  Eigen::Vector3d r_e_m = Eigen::Vector3d::Zero();   // of the output point
+  Eigen::Vector3d v_n_mps = Eigen::Vector3d::Zero();  // of the output point, NED
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  // vehicle roll, pitch, yaw in NED
+  Eigen::Vector3d sigma_r_n_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sigma_v_n_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sigma_rpy_rad = Eigen::Vector3d::Zero();
+  /// Covariance of (position NED m, velocity NED m/s, attitude error rotation
+  /// vector in NED rad), of the delayed-horizon estimate.
+  Eigen::Matrix<double, 9, 9> P_nav_n = Eigen::Matrix<double, 9, 9>::Zero();
+  FilterState estimate;  // the delayed-horizon state: sensor errors and all
+  StateVector sigma;     // one-sigma of every active error state
+};
+
+struct NavCounters {
+  std::int64_t imu_samples = 0;
+  std::int64_t imu_gaps = 0;        // interval over 1.5 nominal periods
+  std::int64_t imu_rejected = 0;    // not after the previous sample, or non-finite
+  std::int64_t gps_received = 0;
+  std::int64_t gps_invalid = 0;     // non-finite values or no fix
+  std::int64_t gps_late = 0;        // arrived after the delayed horizon passed it
+  std::int64_t gps_dropped = 0;     // queue overflow
+  std::int64_t gps_resets = 0;      // reset to GPS after staying rejected
+  std::int64_t mag_received = 0;
+  std::int64_t mag_invalid = 0;
+  std::int64_t mag_late = 0;
+  std::int64_t mag_dropped = 0;
+  std::int64_t mag_gate_magnitude = 0;
+  std::int64_t mag_gate_dip = 0;
+  std::int64_t updates = 0;
+  std::int64_t iterations = 0;
+  std::int64_t numerical_faults = 0;
+  std::int64_t fused[kMeasTypeCount] = {};
+  std::int64_t rejected[kMeasTypeCount] = {};  // by the chi-square gate
+};
+
+/// One fused or gated measurement, for the NIS log.
+struct UpdateRecord {
+  std::int64_t t_ns = 0;
+  MeasType type = MeasType::GpsPos;
+  int dim = 0;
+  double nis = 0.0;
+  bool accepted = false;
+};
+
+}  // namespace navd
