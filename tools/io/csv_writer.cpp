@@ -1,18 +1,16 @@
 #include "tools/io/csv_writer.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include "tools/io/number_format.h"
+
 namespace navd::io {
 namespace {
 constexpr std::size_t kBufferBytes = 1 << 20;
-// Longest field to_chars can produce at the precisions allowed (fixed notation
-// of 1e308 with 17 decimals), so one field always fits after a flush check.
-constexpr std::size_t kMaxField = 340;
-constexpr int kMaxPrecision = 17;
+constexpr std::size_t kMaxField = kMaxNumberChars;
 
 bool ends_with(const std::string& s, const char* suffix) {
   const std::size_t n = std::strlen(suffix);
@@ -44,8 +42,10 @@ CsvWriter::CsvWriter(std::string path, std::vector<ColumnSpec> columns, const st
     if (c.name.empty() || c.name.find_first_of(",\n#") != std::string::npos) {
       throw std::runtime_error(path_ + ": invalid column name '" + c.name + "'");
     }
-    if (c.precision < 0 || c.precision > kMaxPrecision) {
-      throw std::runtime_error(path_ + ": column " + c.name + ": precision out of [0, 17]");
+    const bool fixed = c.notation == Notation::Fixed;
+    if (c.precision < (fixed ? 0 : 1) || c.precision > (fixed ? 17 : 15)) {
+      throw std::runtime_error(path_ + ": column " + c.name + ": precision out of " +
+                               (fixed ? "[0, 17]" : "[1, 15]"));
     }
   }
   file_.reset(std::fopen(path_.c_str(), "wb"));
@@ -87,9 +87,8 @@ void CsvWriter::write_row(const double* values) {
     const double v = values[i];
     if (!std::isnan(v)) {
       const ColumnSpec& c = columns_[i];
-      const auto fmt = c.notation == Notation::Fixed ? std::chars_format::fixed
-                                                     : std::chars_format::general;
-      p = std::to_chars(p, buf_.data() + buf_.size(), v, fmt, c.precision).ptr;
+      p = c.notation == Notation::Fixed ? format_fixed(p, v, c.precision)
+                                        : format_general(p, v, c.precision);
     }
     used_ = static_cast<std::size_t>(p - buf_.data());
   }

@@ -18,7 +18,7 @@ enum class Notation {
 struct ColumnSpec {
   std::string name;
   Notation notation = Notation::General;
-  int precision = 12;
+  int precision = 12;  // Fixed: 0..17 decimals; General: 1..15 digits
 };
 
 /// The format navd writes a column with, chosen from the unit in its name so

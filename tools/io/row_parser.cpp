@@ -39,6 +39,7 @@ bool RowParser::parse(std::size_t i, double& out, bool allow_empty) {
     return reject(i, SkipReason::NotANumber, "empty");
   }
   const auto r = std::from_chars(f.data(), f.data() + f.size(), out);
+  if (r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(out)) return true;
   const std::string quoted = "'" + std::string(f) + "'";
   if (r.ec == std::errc::result_out_of_range) {
     return reject(i, SkipReason::BadValue, quoted + " is out of range");
@@ -46,8 +47,7 @@ bool RowParser::parse(std::size_t i, double& out, bool allow_empty) {
   if (r.ec != std::errc() || r.ptr != f.data() + f.size()) {
     return reject(i, SkipReason::NotANumber, quoted + " is not a number");
   }
-  if (!std::isfinite(out)) return reject(i, SkipReason::NotFinite, quoted + " is not finite");
-  return true;
+  return reject(i, SkipReason::NotFinite, quoted + " is not finite");
 }
 
 bool RowParser::number(std::size_t i, double& out) { return parse(i, out, false); }

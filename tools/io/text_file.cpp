@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <memory>
 
 #include "tools/io/read_report.h"
 
 namespace navd::io {
 namespace {
+constexpr std::size_t kBufferBytes = 1 << 20;
+
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 std::string_view strip(std::string_view s) {
@@ -19,30 +19,47 @@ std::string_view strip(std::string_view s) {
 }
 }  // namespace
 
-TextFile::TextFile(std::string path) : path_(std::move(path)) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path_.c_str(), "rb"), &std::fclose);
-  if (!f) throw FormatError(path_, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  char chunk[1 << 16];
+TextFile::TextFile(std::string path)
+    : path_(std::move(path)), file_(std::fopen(path_.c_str(), "rb"), &std::fclose) {
+  if (!file_) throw FormatError(path_, 0, "", std::string("cannot open: ") + std::strerror(errno));
+  buf_.resize(kBufferBytes);
+  // A first pass counts the lines so that readers reserve their output once
+  // instead of growing it (and copying it) as they go.
   std::size_t n;
-  while ((n = std::fread(chunk, 1, sizeof chunk, f.get())) > 0) text_.append(chunk, n);
-  if (std::ferror(f.get())) throw FormatError(path_, 0, "", "read error");
+  char last = '\n';
+  while ((n = std::fread(buf_.data(), 1, buf_.size(), file_.get())) > 0) {
+    line_count_ += static_cast<std::size_t>(std::count(buf_.data(), buf_.data() + n, '\n'));
+    last = buf_[n - 1];
+  }
+  if (last != '\n') ++line_count_;
+  if (std::ferror(file_.get())) throw FormatError(path_, 0, "", "read error");
+  std::rewind(file_.get());
+}
+
+bool TextFile::fill() {
+  if (eof_) return false;
+  std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+  end_ -= begin_;
+  begin_ = 0;
+  if (end_ == buf_.size()) buf_.resize(2 * buf_.size());  // a line longer than the buffer
+  end_ += std::fread(buf_.data() + end_, 1, buf_.size() - end_, file_.get());
+  if (std::ferror(file_.get())) throw FormatError(path_, line_no_ + 1, "", "read error");
+  eof_ = std::feof(file_.get()) != 0;
+  return true;
 }
 
 bool TextFile::next(std::string_view& line) {
-  while (pos_ < text_.size()) {
-    const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
-    const std::string_view raw(text_.data() + pos_, end - pos_);
-    pos_ = end + 1;
+  while (true) {
+    const char* start = buf_.data() + begin_;
+    const auto* nl = static_cast<const char*>(std::memchr(start, '\n', end_ - begin_));
+    if (!nl && fill()) continue;
+    if (!nl && begin_ == end_) return false;
+    const std::size_t len = nl ? static_cast<std::size_t>(nl - start) : end_ - begin_;
+    line = strip(std::string_view(start, len));
+    begin_ += nl ? len + 1 : len;
     ++line_no_;
-    line = strip(raw);
     if (!line.empty() && line.front() != '#') return true;
   }
-  return false;
-}
-
-std::size_t TextFile::lines_left() const {
-  if (pos_ >= text_.size()) return 0;
-  return 1 + static_cast<std::size_t>(std::count(text_.begin() + pos_, text_.end(), '\n'));
 }
 
 void split_csv(std::string_view line, std::vector<std::string_view>& fields) {

@@ -1,9 +1,12 @@
-// Line-by-line access to a text data file read whole into memory (one read,
-// no per-line allocation), and splitting a line into fields. Shared by the CSV
-// and the whitespace-separated (KF-GINS) readers.
+// Line-by-line access to a text data file through one reused read buffer (no
+// per-line allocation, and no copy of the whole file in memory), and
+// splitting a line into fields. Shared by the CSV and the whitespace-separated
+// (KF-GINS) readers.
 #pragma once
 
 #include <cstddef>
+#include <cstdio>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,27 +15,34 @@ namespace navd::io {
 
 class TextFile {
  public:
-  /// Reads the file; throws FormatError if it cannot be opened or read.
+  /// Opens the file and counts its lines; throws FormatError if it cannot be
+  /// opened or read.
   explicit TextFile(std::string path);
 
   const std::string& path() const { return path_; }
 
   /// Advances to the next line that holds data: blank lines and lines whose
   /// first non-blank character is '#' are passed over. Returns false at the
-  /// end. The line is stripped of surrounding blanks and of a trailing '\r'.
+  /// end. The line is stripped of surrounding blanks and of a trailing '\r';
+  /// it stays valid until the next call. Throws FormatError on a read error.
   bool next(std::string_view& line);
 
   /// 1-based number of the line last returned by next().
   std::size_t line_no() const { return line_no_; }
 
-  /// Upper bound of the data lines left (for reserving storage).
-  std::size_t lines_left() const;
+  /// Upper bound of the lines left (for reserving storage).
+  std::size_t lines_left() const { return line_count_ - line_no_; }
 
  private:
+  bool fill();
+
   std::string path_;
-  std::string text_;
-  std::size_t pos_ = 0;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
+  std::vector<char> buf_;
+  std::size_t begin_ = 0, end_ = 0;  // unread bytes of buf_
+  bool eof_ = false;
   std::size_t line_no_ = 0;
+  std::size_t line_count_ = 0;
 };
 
 /// Splits a CSV line at every ','; fields are stripped of surrounding blanks
