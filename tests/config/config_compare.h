@@ -1,0 +1,95 @@
+// Field-by-field comparison of two NavdConfigs, written out by hand (not from
+// the loader's schema) so that a member the schema forgets shows up.
+#pragma once
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <string>
+#include <vector>
+
+#include "config/config_loader.h"
+
+namespace navd::test {
+
+class ConfigDiff {
+ public:
+  /// Rotation matrices are compared to rot_tol (they pass through roll, pitch,
+  /// yaw in the file), doubles to the relative tolerance rel_tol, everything
+  /// else exactly.
+  ConfigDiff(const NavdConfig& a, const NavdConfig& b, double rot_tol = 0.0, double rel_tol = 0.0)
+      : rot_tol_(rot_tol), rel_tol_(rel_tol) {
+    const FilterConfig &x = a.filter, &y = b.filter;
+#define NAVD_EQ(m) eq(#m, x.m, y.m)
+    NAVD_EQ(states.accel_bias), NAVD_EQ(states.gyro_bias), NAVD_EQ(states.accel_scale);
+    NAVD_EQ(states.accel_nonorth), NAVD_EQ(states.gyro_scale), NAVD_EQ(states.gyro_misalign);
+    NAVD_EQ(states.accel_temp), NAVD_EQ(states.mag_bias), NAVD_EQ(states.lever_arm);
+    NAVD_EQ(states.gps_time_offset);
+    NAVD_EQ(imu.rate_hz), NAVD_EQ(imu.data), NAVD_EQ(imu.accel_vrw_mps_per_sqrts);
+    NAVD_EQ(imu.gyro_arw_rad_per_sqrts), NAVD_EQ(imu.bias_process), NAVD_EQ(imu.bias_tau_s);
+    NAVD_EQ(imu.accel_bias_sigma_mps2), NAVD_EQ(imu.accel_bias_process);
+    NAVD_EQ(imu.gyro_bias_sigma_radps), NAVD_EQ(imu.gyro_bias_process);
+    NAVD_EQ(imu.accel_scale_sigma), NAVD_EQ(imu.accel_nonorth_sigma), NAVD_EQ(imu.gyro_scale_sigma);
+    NAVD_EQ(imu.gyro_misalign_sigma), NAVD_EQ(imu.param_process);
+    NAVD_EQ(imu.temp_initial_sigma_C), NAVD_EQ(imu.temp_process_C_per_sqrts);
+    NAVD_EQ(imu.temp_sensor_sigma_C), NAVD_EQ(imu.thermal.T_ref_C), NAVD_EQ(imu.thermal.order);
+    NAVD_EQ(imu.thermal.c);
+    NAVD_EQ(gps.lever_arm_b_m), NAVD_EQ(gps.lever_arm_sigma_m), NAVD_EQ(gps.time_offset_sigma_s);
+    NAVD_EQ(gps.fuse_velocity), NAVD_EQ(gps.gate_probability), NAVD_EQ(gps.reset_after_rejected_s);
+    NAVD_EQ(gps.min_sigma_m);
+    NAVD_EQ(mag.mode), NAVD_EQ(mag.soft_iron), NAVD_EQ(mag.hard_iron_nT), NAVD_EQ(mag.sigma_nT);
+    NAVD_EQ(mag.heading_sigma_rad), NAVD_EQ(mag.bias_sigma_nT), NAVD_EQ(mag.bias_process_nT_per_sqrts);
+    NAVD_EQ(mag.magnitude_gate_nT), NAVD_EQ(mag.dip_gate_rad), NAVD_EQ(mag.gate_probability);
+    NAVD_EQ(mag.fuse_rate_hz);
+    NAVD_EQ(constraints.zupt), NAVD_EQ(constraints.zaru), NAVD_EQ(constraints.nhc);
+    NAVD_EQ(constraints.zupt_sigma_mps), NAVD_EQ(constraints.zaru_sigma_radps);
+    NAVD_EQ(constraints.nhc_sigma_mps), NAVD_EQ(constraints.nhc_rate_hz);
+    NAVD_EQ(constraints.nhc_min_speed_mps), NAVD_EQ(constraints.static_window_s);
+    NAVD_EQ(constraints.static_accel_std_mps2), NAVD_EQ(constraints.static_gyro_std_radps);
+    NAVD_EQ(constraints.static_gps_speed_mps);
+    NAVD_EQ(align.mode), NAVD_EQ(align.static_duration_s), NAVD_EQ(align.min_speed_mps);
+    NAVD_EQ(align.roll_pitch_sigma_rad), NAVD_EQ(align.heading_sigma_rad);
+    NAVD_EQ(align.position_sigma_m), NAVD_EQ(align.velocity_sigma_mps);
+    NAVD_EQ(filter.max_iterations), NAVD_EQ(filter.convergence_tol), NAVD_EQ(filter.delay_horizon_s);
+    NAVD_EQ(filter.output_rate_hz), NAVD_EQ(filter.output_point_b_m);
+    NAVD_EQ(mag_model_name), NAVD_EQ(mag_model_dir), NAVD_EQ(mag_fixed_field);
+    NAVD_EQ(mag_fixed_field_n_nT), NAVD_EQ(decimal_year);
+#undef NAVD_EQ
+    rotation("imu.C_b_v", x.imu.C_b_v, y.imu.C_b_v);
+    rotation("mag.C_m_b", x.mag.C_m_b, y.mag.C_m_b);
+    eq("output.covariance", a.output.covariance, b.output.covariance);
+    eq("output.nis_log", a.output.nis_log, b.output.nis_log);
+  }
+
+  /// Names of the members that differ.
+  const std::vector<std::string>& differences() const { return diffs_; }
+  /// How many members were compared.
+  int fields() const { return fields_; }
+
+ private:
+  template <class T>
+  void eq(const char* name, const T& a, const T& b) {
+    ++fields_;
+    if (!same(a, b)) diffs_.push_back(name);
+  }
+  template <class T>
+  bool same(const T& a, const T& b) const {
+    if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>)
+      return ((a - b).array().abs() <= rel_tol_ * a.array().abs().max(b.array().abs())).all();
+    else if constexpr (std::is_floating_point_v<T>)
+      return std::abs(a - b) <= rel_tol_ * std::max(std::abs(a), std::abs(b));
+    else
+      return a == b;
+  }
+  void rotation(const char* name, const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+    ++fields_;
+    if (!((a - b).cwiseAbs().maxCoeff() <= rot_tol_)) diffs_.push_back(name);
+  }
+
+  double rot_tol_, rel_tol_;
+  int fields_ = 0;
+  std::vector<std::string> diffs_;
+};
+
+}  // namespace navd::test

@@ -1,0 +1,306 @@
+#include "config/config_loader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "filter/rotation.h"
+#include "config_compare.h"
+
+namespace navd {
+namespace {
+
+using testing::ElementsAreArray;
+using testing::IsEmpty;
+
+const std::string kReference = NAVD_SOURCE_DIR "/config/navd.toml";
+constexpr double kDeg = M_PI / 180.0;
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Full dotted keys in file order: from the tables of docs/config.md, or from
+// the key lines of a TOML file (commented-out keys included).
+std::vector<std::string> doc_keys() {
+  std::vector<std::string> keys;
+  std::istringstream in(read_file(NAVD_SOURCE_DIR "/docs/config.md"));
+  std::string line, section;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, std::regex(R"(## \[(.+)\])"))) section = m[1];
+    else if (std::regex_match(line, m, std::regex(R"(\| (\w+) \|.*)")) && m[1] != "key")
+      keys.push_back(section + "." + m[1].str());
+  }
+  return keys;
+}
+
+std::vector<std::string> toml_keys(const std::string& text, bool with_commented) {
+  std::vector<std::string> keys;
+  std::istringstream in(text);
+  std::string line, section;
+  std::smatch m;
+  const std::regex key(with_commented ? R"((?:# )?(\w+) = .*)" : R"((\w+) = .*)");
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, std::regex(R"(\[(.+)\])"))) section = m[1];
+    else if (std::regex_match(line, m, key)) keys.push_back(section + "." + m[1].str());
+  }
+  return keys;
+}
+
+// Every member different from its default, in SI, as a program (navtool sim)
+// would fill it.
+NavdConfig non_default() {
+  NavdConfig c;
+  FilterConfig& f = c.filter;
+  StateSelection& s = f.states;
+  for (bool* b : {&s.accel_bias, &s.gyro_bias, &s.accel_scale, &s.accel_nonorth, &s.gyro_scale,
+                  &s.gyro_misalign, &s.accel_temp, &s.mag_bias, &s.lever_arm, &s.gps_time_offset})
+    *b = !*b;
+  f.imu.rate_hz = 400.0;
+  f.imu.data = ImuData::Increment;
+  f.imu.C_b_v = euler_to_C_b_n(0.01, -0.02, 3.0);
+  f.imu.accel_vrw_mps_per_sqrts = 0.0123;
+  f.imu.gyro_arw_rad_per_sqrts = 3.3e-5;
+  f.imu.bias_process = BiasProcess::GaussMarkov;
+  f.imu.bias_tau_s = 1234.5;
+  f.imu.accel_bias_sigma_mps2 = 0.0021;
+  f.imu.accel_bias_process = 0.0007;
+  f.imu.gyro_bias_sigma_radps = 2.2e-5;
+  f.imu.gyro_bias_process = 1.1e-5;
+  f.imu.accel_scale_sigma = 2.5e-4;
+  f.imu.accel_nonorth_sigma = 3.5e-4;
+  f.imu.gyro_scale_sigma = 4.5e-4;
+  f.imu.gyro_misalign_sigma = 5.5e-4;
+  f.imu.param_process = 1.7e-8;
+  f.imu.temp_initial_sigma_C = 2.5;
+  f.imu.temp_process_C_per_sqrts = 0.07;
+  f.imu.temp_sensor_sigma_C = 0.3;
+  f.imu.thermal.T_ref_C = 25.5;
+  f.imu.thermal.order = 2;
+  f.imu.thermal.c << 1e-4, -2e-6, 0.0, 3e-4, 4e-6, 0.0, -5e-4, 6e-6, 0.0;
+  f.gps.lever_arm_b_m = {1.25, -0.5, -1.75};
+  f.gps.lever_arm_sigma_m = 0.2;
+  f.gps.time_offset_sigma_s = 0.03;
+  f.gps.fuse_velocity = false;
+  f.gps.gate_probability = 0.999;
+  f.gps.reset_after_rejected_s = 7.5;
+  f.gps.min_sigma_m = 0.02;
+  f.mag.mode = MagMode::Heading;
+  f.mag.C_m_b = euler_to_C_b_n(-3.0, 1.2, -0.4);
+  f.mag.soft_iron << 1.01, 0.02, -0.03, 0.02, 0.98, 0.01, -0.03, 0.01, 1.02;
+  f.mag.hard_iron_nT = {120.0, -340.5, 55.25};
+  f.mag.sigma_nT = 150.0;
+  f.mag.heading_sigma_rad = 0.03;
+  f.mag.bias_sigma_nT = 300.0;
+  f.mag.bias_process_nT_per_sqrts = 0.5;
+  f.mag.magnitude_gate_nT = 1500.0;
+  f.mag.dip_gate_rad = 0.07;
+  f.mag.gate_probability = 0.99;
+  f.mag.fuse_rate_hz = 5.0;
+  f.constraints.zupt = false;
+  f.constraints.zaru = false;
+  f.constraints.nhc = false;
+  f.constraints.zupt_sigma_mps = 0.02;
+  f.constraints.zaru_sigma_radps = 2e-4;
+  f.constraints.nhc_sigma_mps = 0.1;
+  f.constraints.nhc_rate_hz = 20.0;
+  f.constraints.nhc_min_speed_mps = 2.0;
+  f.constraints.static_window_s = 1.5;
+  f.constraints.static_accel_std_mps2 = 0.03;
+  f.constraints.static_gyro_std_radps = 0.004;
+  f.constraints.static_gps_speed_mps = 0.1;
+  f.align.mode = AlignMode::InMotion;
+  f.align.static_duration_s = 20.0;
+  f.align.min_speed_mps = 5.0;
+  f.align.roll_pitch_sigma_rad = 0.02;
+  f.align.heading_sigma_rad = 0.05;
+  f.align.position_sigma_m = 3.0;
+  f.align.velocity_sigma_mps = 0.3;
+  f.filter.max_iterations = 5;
+  f.filter.convergence_tol = 1e-7;
+  f.filter.delay_horizon_s = 0.35;
+  f.filter.output_rate_hz = 50.0;
+  f.filter.output_point_b_m = {0.5, 0.0, -0.25};
+  f.mag_model_name = "igrf13";
+  f.mag_model_dir = "/opt/models/mag \"x\"";
+  f.mag_fixed_field = true;
+  f.mag_fixed_field_n_nT = {19500.0, 300.25, 44800.0};
+  f.decimal_year = 2027.125;
+  c.output.covariance = true;
+  c.output.nis_log = "nis.csv";
+  return c;
+}
+
+TEST(ConfigLoader, ReferenceConfigGivesExactlyTheDefaults) {
+  const NavdConfig c = load_config(kReference);
+  EXPECT_THAT(test::ConfigDiff(c, NavdConfig{}).differences(), IsEmpty());
+  EXPECT_EQ(c.source, kReference);
+}
+
+TEST(ConfigLoader, ReferenceConfigListsEveryDocumentedKeyInOrder) {
+  const std::vector<std::string> documented = doc_keys();
+  ASSERT_GE(documented.size(), 80u);
+  EXPECT_THAT(toml_keys(read_file(kReference), true), ElementsAreArray(documented));
+  // Every key but the two optional ones is set in the reference config.
+  EXPECT_EQ(toml_keys(read_file(kReference), false).size(), documented.size() - 2);
+}
+
+TEST(ConfigLoader, WriterCoversEveryMemberAndEveryDocumentedKey) {
+  const NavdConfig c = non_default();
+  const test::ConfigDiff vs_default(c, NavdConfig{});
+  EXPECT_EQ(static_cast<int>(vs_default.differences().size()), vs_default.fields())
+      << "non_default() must change every member";
+  EXPECT_THAT(toml_keys(to_toml(c), false), ElementsAreArray(doc_keys()));
+}
+
+TEST(ConfigLoader, ToTomlRoundTripsANonDefaultConfig) {
+  // Values set in SI come back within one ulp: some doubles are not the
+  // conversion of any file value (deg/h, mg, ... to SI rounds).
+  const NavdConfig c = non_default();
+  const NavdConfig once = parse_config(to_toml(c), "once.toml");
+  EXPECT_THAT(test::ConfigDiff(once, c, 1e-15, 2.3e-16).differences(), IsEmpty());
+  // Values read from a file come back exactly.
+  const NavdConfig twice = parse_config(to_toml(once), "twice.toml");
+  EXPECT_THAT(test::ConfigDiff(twice, once, 1e-15).differences(), IsEmpty());
+  EXPECT_EQ(twice.source, "twice.toml");
+  // The random-walk form of the bias process values, and no optional keys.
+  NavdConfig rw = once;
+  rw.filter.imu.bias_process = BiasProcess::RandomWalk;
+  rw.filter.imu.thermal = ThermalModel{};
+  rw.filter.mag_fixed_field = false;
+  rw.filter.mag_fixed_field_n_nT.setZero();
+  const NavdConfig rw_once = parse_config(to_toml(rw), "rw.toml");
+  EXPECT_THAT(test::ConfigDiff(rw_once, rw, 1e-15, 2.3e-16).differences(), IsEmpty());
+  EXPECT_THAT(test::ConfigDiff(parse_config(to_toml(rw_once), "rw2.toml"), rw_once, 1e-15)
+                  .differences(),
+              IsEmpty());
+}
+
+TEST(ConfigLoader, RoundTripIsExactForValuesWrittenInFileUnits) {
+  const std::string text = R"(
+[imu]
+gyro_arw_deg_per_sqrt_h = 0.137
+gyro_bias_sigma_deg_per_h = 7.3
+gyro_bias_process_deg_per_h = 0.0371
+accel_bias_sigma_mg = 0.61
+accel_bias_process_mg = 0.0173
+accel_nonorth_sigma_urad = 77.7
+param_process_ppm_per_sqrt_h = 3.3
+[mag]
+dip_gate_deg = 2.7
+[constraints]
+zaru_sigma_deg_per_h = 17.3
+)";
+  const NavdConfig c = parse_config(text, "file.toml");
+  EXPECT_THAT(test::ConfigDiff(parse_config(to_toml(c), "again.toml"), c).differences(), IsEmpty());
+  // And is written back as the user wrote it.
+  EXPECT_THAT(to_toml(c), testing::HasSubstr("gyro_bias_process_deg_per_h = 0.0371  #"));
+  EXPECT_THAT(to_toml(c), testing::HasSubstr("zaru_sigma_deg_per_h = 17.3  #"));
+  EXPECT_THAT(to_toml(c), testing::HasSubstr("accel_bias_sigma_mg = 0.61  #"));
+}
+
+TEST(ConfigLoader, ConvertsFileUnitsToSi) {
+  const NavdConfig c = parse_config(R"(
+[imu]
+gyro_arw_deg_per_sqrt_h = 0.15
+accel_vrw_mps_per_sqrt_h = 0.06
+gyro_bias_sigma_deg_per_h = 3
+gyro_bias_process_deg_per_h = 0.02
+accel_bias_sigma_mg = 2
+accel_bias_process_mg = 0.05
+accel_scale_sigma_ppm = 300
+gyro_misalign_sigma_urad = 50
+param_process_ppm_per_sqrt_h = 6
+body_to_vehicle_rpy_deg = [10, -20, 30]
+[mag]
+mag_to_body_rpy_deg = [0, 0, 90]
+heading_sigma_deg = 4
+dip_gate_deg = 5
+[constraints]
+zaru_sigma_deg_per_h = 36
+static_gyro_std_deg_per_s = 0.5
+[alignment]
+roll_pitch_sigma_deg = 1
+)", "units.toml");
+  const ImuConfig& imu = c.filter.imu;
+  const double deg_per_h = kDeg / 3600.0, g = 9.80665;
+  EXPECT_DOUBLE_EQ(imu.gyro_arw_rad_per_sqrts, 0.15 * kDeg / 60.0);
+  EXPECT_DOUBLE_EQ(imu.accel_vrw_mps_per_sqrts, 0.06 / 60.0);
+  EXPECT_DOUBLE_EQ(imu.gyro_bias_sigma_radps, 3.0 * deg_per_h);
+  EXPECT_DOUBLE_EQ(imu.gyro_bias_process, 0.02 * deg_per_h / 60.0);  // random walk per sqrt(h)
+  EXPECT_DOUBLE_EQ(imu.accel_bias_sigma_mps2, 2e-3 * g);
+  EXPECT_DOUBLE_EQ(imu.accel_bias_process, 0.05e-3 * g / 60.0);
+  EXPECT_DOUBLE_EQ(imu.accel_scale_sigma, 3e-4);
+  EXPECT_DOUBLE_EQ(imu.gyro_misalign_sigma, 5e-5);
+  EXPECT_DOUBLE_EQ(imu.param_process, 6e-6 / 60.0);
+  EXPECT_TRUE(imu.C_b_v.isApprox(euler_to_C_b_n(10 * kDeg, -20 * kDeg, 30 * kDeg), 1e-15));
+  // 90 deg yaw: magnetometer x along body y.
+  EXPECT_TRUE((c.filter.mag.C_m_b * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
+  EXPECT_DOUBLE_EQ(c.filter.mag.heading_sigma_rad, 4 * kDeg);
+  EXPECT_DOUBLE_EQ(c.filter.mag.dip_gate_rad, 5 * kDeg);
+  EXPECT_DOUBLE_EQ(c.filter.constraints.zaru_sigma_radps, 36 * deg_per_h);
+  EXPECT_DOUBLE_EQ(c.filter.constraints.static_gyro_std_radps, 0.5 * kDeg);
+  EXPECT_DOUBLE_EQ(c.filter.align.roll_pitch_sigma_rad, kDeg);
+}
+
+TEST(ConfigLoader, GaussMarkovProcessIsASteadyStateSigmaInTheBiasUnit) {
+  const NavdConfig c = parse_config(R"(
+[imu]
+bias_process = "gauss_markov"
+gyro_bias_process_deg_per_h = 0.02
+accel_bias_process_mg = 0.05
+)", "gm.toml");
+  EXPECT_EQ(c.filter.imu.bias_process, BiasProcess::GaussMarkov);
+  EXPECT_DOUBLE_EQ(c.filter.imu.gyro_bias_process, 0.02 * kDeg / 3600.0);
+  EXPECT_DOUBLE_EQ(c.filter.imu.accel_bias_process, 0.05e-3 * 9.80665);
+}
+
+TEST(ConfigLoader, OptionalThermalModelAndFixedField) {
+  const NavdConfig none = parse_config("", "empty.toml");
+  EXPECT_EQ(none.filter.imu.thermal.order, 0);
+  EXPECT_FALSE(none.filter.mag_fixed_field);
+  const NavdConfig c = parse_config(R"(
+[imu.thermal]
+reference_C = 25
+accel_coeff_mps2 = [[1e-4, 2e-6], [3e-4, 4e-6], [5e-4, 6e-6]]
+[mag.reference]
+fixed_field_ned_nT = [19500, 300, 44800]
+)", "opt.toml");
+  const ThermalModel& t = c.filter.imu.thermal;
+  EXPECT_EQ(t.order, 2);
+  EXPECT_EQ(t.T_ref_C, 25.0);
+  EXPECT_EQ(t.c(2, 1), 6e-6);
+  EXPECT_EQ(t.c(1, 0), 3e-4);
+  EXPECT_EQ(t.c(0, 2), 0.0);
+  EXPECT_TRUE(c.filter.mag_fixed_field);
+  EXPECT_EQ(c.filter.mag_fixed_field_n_nT, Eigen::Vector3d(19500, 300, 44800));
+}
+
+TEST(ConfigLoader, OutputSectionFillsFilterOptionsAndOutputConfig) {
+  const NavdConfig c = parse_config(R"(
+[output]
+rate_hz = 10
+point_b_m = [1, 2, 3]
+covariance = true
+nis_log = "nis.csv"
+[states]
+lever_arm = true
+)", "out.toml");
+  EXPECT_EQ(c.filter.filter.output_rate_hz, 10.0);
+  EXPECT_EQ(c.filter.filter.output_point_b_m, Eigen::Vector3d(1, 2, 3));
+  EXPECT_TRUE(c.output.covariance);
+  EXPECT_EQ(c.output.nis_log, "nis.csv");
+  EXPECT_TRUE(c.filter.states.lever_arm);
+  EXPECT_EQ(c.source, "out.toml");
+}
+
+}  // namespace
+}  // namespace navd
