@@ -186,7 +186,8 @@ class Reader {
  private:
   const toml::node* find(const char* key) const { return table_ ? table_->get(key) : nullptr; }
 
-  [[noreturn]] void fail(const toml::node& n, const std::string& key, const std::string& why) const {
+  [[noreturn]] void fail(const toml::node& n, const std::string& key,
+                         const std::string& why) const {
     throw ConfigError(file_, line_of(n.source()), join_key(section_, key), why);
   }
 
@@ -252,7 +253,8 @@ class Reader {
 std::string key_at_line(std::string_view text, std::size_t line) {
   const auto trim = [](const std::string& s) {
     const auto b = s.find_first_not_of(" \t\r");
-    return b == std::string::npos ? std::string() : s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+    if (b == std::string::npos) return std::string();
+    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
   };
   std::istringstream in{std::string(text)};
   std::string section, l;

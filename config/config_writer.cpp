@@ -18,9 +18,11 @@ using config_detail::Range;
 double to_file_unit(double si, config_detail::Unit unit) {
   const double u = si * unit.div / unit.mul;
   double lo = u, hi = u;
-  for (int i = 0; i < 4; ++i, lo = std::nextafter(lo, -HUGE_VAL), hi = std::nextafter(hi, HUGE_VAL)) {
+  for (int i = 0; i < 4; ++i) {
     if (unit.to_si(lo) == si) return lo;
     if (unit.to_si(hi) == si) return hi;
+    lo = std::nextafter(lo, -HUGE_VAL);
+    hi = std::nextafter(hi, HUGE_VAL);
   }
   return u;
 }

@@ -57,7 +57,8 @@ MagneticReference MagneticReference::from_config(const FilterConfig& cfg) {
 std::vector<std::string> MagneticReference::search_dirs(const std::string& dir) {
   if (!dir.empty()) return {dir};
   std::vector<std::string> dirs;
-  for (std::string d : {std::string(NAVD_MAGNETIC_DIR_INSTALL), std::string(NAVD_MAGNETIC_DIR_BUILD),
+  for (std::string d : {std::string(NAVD_MAGNETIC_DIR_INSTALL),
+                        std::string(NAVD_MAGNETIC_DIR_BUILD),
                         GeographicLib::MagneticModel::DefaultMagneticPath()})
     if (std::find(dirs.begin(), dirs.end(), d) == dirs.end()) dirs.push_back(std::move(d));
   return dirs;

@@ -39,7 +39,8 @@ class ConfigDiff {
     NAVD_EQ(gps.fuse_velocity), NAVD_EQ(gps.gate_probability), NAVD_EQ(gps.reset_after_rejected_s);
     NAVD_EQ(gps.min_sigma_m);
     NAVD_EQ(mag.mode), NAVD_EQ(mag.soft_iron), NAVD_EQ(mag.hard_iron_nT), NAVD_EQ(mag.sigma_nT);
-    NAVD_EQ(mag.heading_sigma_rad), NAVD_EQ(mag.bias_sigma_nT), NAVD_EQ(mag.bias_process_nT_per_sqrts);
+    NAVD_EQ(mag.heading_sigma_rad), NAVD_EQ(mag.bias_sigma_nT);
+    NAVD_EQ(mag.bias_process_nT_per_sqrts);
     NAVD_EQ(mag.magnitude_gate_nT), NAVD_EQ(mag.dip_gate_rad), NAVD_EQ(mag.gate_probability);
     NAVD_EQ(mag.fuse_rate_hz);
     NAVD_EQ(constraints.zupt), NAVD_EQ(constraints.zaru), NAVD_EQ(constraints.nhc);
@@ -51,7 +52,8 @@ class ConfigDiff {
     NAVD_EQ(align.mode), NAVD_EQ(align.static_duration_s), NAVD_EQ(align.min_speed_mps);
     NAVD_EQ(align.roll_pitch_sigma_rad), NAVD_EQ(align.heading_sigma_rad);
     NAVD_EQ(align.position_sigma_m), NAVD_EQ(align.velocity_sigma_mps);
-    NAVD_EQ(filter.max_iterations), NAVD_EQ(filter.convergence_tol), NAVD_EQ(filter.delay_horizon_s);
+    NAVD_EQ(filter.max_iterations), NAVD_EQ(filter.convergence_tol);
+    NAVD_EQ(filter.delay_horizon_s);
     NAVD_EQ(filter.output_rate_hz), NAVD_EQ(filter.output_point_b_m);
     NAVD_EQ(mag_model_name), NAVD_EQ(mag_model_dir), NAVD_EQ(mag_fixed_field);
     NAVD_EQ(mag_fixed_field_n_nT), NAVD_EQ(decimal_year);

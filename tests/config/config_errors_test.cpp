@@ -119,8 +119,9 @@ TEST(ConfigErrors, LoadConfigReportsThePathItRead) {
     load_config(path);
     FAIL() << "expected an error";
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), testing::StartsWith(path + ":3: alignment.heading_sigma: unknown key; "
-                                                     "did you mean 'alignment.heading_sigma_deg'?"));
+    EXPECT_THAT(e.what(), testing::StartsWith(
+                              path + ":3: alignment.heading_sigma: unknown key; "
+                                     "did you mean 'alignment.heading_sigma_deg'?"));
   }
 }
 

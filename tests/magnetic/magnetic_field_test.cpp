@@ -119,7 +119,8 @@ TEST(MagneticReference, FixedFieldIsTheSameEverywhere) {
   for (const Geodetic& g : {Geodetic{0.1, 0.2, 0.0}, Geodetic{-1.0, 3.0, 5000.0}}) {
     EXPECT_EQ(ref.field_n_nT(g, 2026.0), B_n);
     EXPECT_TRUE(ref.in_range(g, 1800.0));
-    EXPECT_TRUE(ref.field_e_nT(g, 2026.0).isApprox(earth::C_n_e(g.lat_rad, g.lon_rad) * B_n, 1e-15));
+    const Eigen::Vector3d B_e = earth::C_n_e(g.lat_rad, g.lon_rad) * B_n;
+    EXPECT_TRUE(ref.field_e_nT(g, 2026.0).isApprox(B_e, 1e-15));
   }
   EXPECT_NEAR(ref.declination_rad({}, 0.0), std::atan2(-1500.0, 20000.0), 1e-15);
   EXPECT_THROW(MagneticReference(Eigen::Vector3d::Zero()), std::runtime_error);
