@@ -1,0 +1,102 @@
+#include "tools/post/plot.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace navd::post {
+namespace {
+// A temporary file removed when this goes out of scope.
+class TempFile {
+ public:
+  explicit TempFile(const char* suffix) {
+    std::string templ = (std::filesystem::temp_directory_path() / "navtool-eval-XXXXXX").string();
+    templ += suffix;
+    const int fd = mkstemps(templ.data(), static_cast<int>(std::char_traits<char>::length(suffix)));
+    if (fd < 0) throw std::runtime_error("cannot create a temporary file in " + templ);
+    ::close(fd);
+    path_ = templ;
+  }
+  ~TempFile() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// A string literal for gnuplot: single quotes, a quote doubled.
+std::string gp_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+// A word for /bin/sh: single quotes, a quote closed, escaped and reopened.
+std::string sh_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+void write_data(const EvalResult& r, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(9);
+  for (const auto& ep : r.epochs) {
+    out << ep.t_s;
+    for (int c = 0; c < 9; ++c) out << ' ' << ep.error[c];
+    for (int c = 0; c < 9; ++c) out << ' ' << (std::isfinite(ep.sigma[c]) ? ep.sigma[c] : 0.0);
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write the plot data to " + path);
+}
+
+std::string script(const EvalResult& r, const std::string& data, const std::string& png) {
+  static const char* kTitles[9] = {"north (m)",    "east (m)",      "down (m)",
+                                   "v north (m/s)", "v east (m/s)", "v down (m/s)",
+                                   "roll (deg)",   "pitch (deg)",   "heading (deg)"};
+  std::ostringstream s;
+  s << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+       "  set terminal pngcairo size 1800,1200 font ',10'\n"
+       "} else {\n"
+       "  set terminal png size 1800,1200\n"
+       "}\n"
+    << "set output " << gp_quote(png) << "\n"
+    << "set multiplot layout 3,3 title 'solution - truth"
+    << (r.has_sigma ? " with +-3 sigma" : "") << "'\n"
+    << "set grid\nset key top right\nset xlabel 't (s)'\n";
+  for (int c = 0; c < 9; ++c) {
+    const int e = 2 + c, sg = 11 + c;
+    s << "set title '" << kTitles[c] << "'\n"
+      << "plot " << gp_quote(data) << " using 1:" << e << " with lines lc rgb '#1f77b4' title 'error'";
+    if (r.has_sigma) {
+      s << ", '' using 1:(3*$" << sg << ") with lines lc rgb '#d62728' dt 2 title '+-3 sigma'"
+        << ", '' using 1:(-3*$" << sg << ") with lines lc rgb '#d62728' dt 2 notitle";
+    }
+    s << "\n";
+  }
+  s << "unset multiplot\n";
+  return s.str();
+}
+}  // namespace
+
+void plot_errors(const EvalResult& result, const std::string& png_path) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    throw std::runtime_error("--plot needs gnuplot, which is not installed (Debian: gnuplot-nox)");
+  }
+  const TempFile data(".dat"), gp(".gp"), log(".log");
+  write_data(result, data.path());
+  std::ofstream(gp.path()) << script(result, data.path(), png_path);
+  const std::string cmd = "gnuplot " + sh_quote(gp.path()) + " >" + sh_quote(log.path()) + " 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    std::ifstream in(log.path());
+    const std::string msg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    throw std::runtime_error("gnuplot failed writing " + png_path + ":\n" + msg);
+  }
+}
+
+}  // namespace navd::post

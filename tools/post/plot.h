@@ -1,0 +1,17 @@
+// PNG plot of the evaluation errors (navtool eval --plot): 3x3 panels of the
+// position, velocity and roll/pitch/heading errors against time with the
+// solution's +-3 sigma bounds, drawn by gnuplot (pngcairo, else png).
+#pragma once
+
+#include <string>
+
+#include "tools/post/eval.h"
+
+namespace navd::post {
+
+/// Writes the plot to png_path. Throws std::runtime_error if gnuplot is not
+/// installed (it comes with the Debian package gnuplot-nox) or fails, with
+/// gnuplot's own message.
+void plot_errors(const EvalResult& result, const std::string& png_path);
+
+}  // namespace navd::post
