@@ -132,26 +132,31 @@ std::string summary(const Simulation& sim) {
   }
   const Geodetic& o = sc.motion.origin;
   const Eigen::Vector3d& hi = sim.config.filter.mag.hard_iron_nT;
+  char imu_levels[300] = "error-free", gps_levels[200] = "error-free", mag_levels[200] = "error-free";
+  if (!sc.perfect) {
+    std::snprintf(imu_levels, sizeof imu_levels,
+                  "gyro bias %.2f deg/h, ARW %.3f deg/sqrt(h), accel bias %.2f mg, VRW %.3f m/s/sqrt(h)",
+                  sc.imu.gyro_bias_radps / kDeg * 3600.0, sc.imu.gyro_arw_rad_per_sqrts / kDeg * 60.0,
+                  sc.imu.accel_bias_mps2 / 9.80665e-3, sc.imu.accel_vrw_mps_per_sqrts * 60.0);
+    std::snprintf(gps_levels, sizeof gps_levels, "sigma %.3f/%.3f m, %.3f m/s",
+                  sc.gps.sigma_horizontal_m, sc.gps.sigma_vertical_m, sc.gps.sigma_velocity_mps);
+    std::snprintf(mag_levels, sizeof mag_levels,
+                  "hard iron [%.0f %.0f %.0f] nT, noise %.0f nT, model error %.0f nT", hi.x(), hi.y(),
+                  hi.z(), sc.mag.noise_nT, sc.mag.model_error_nT);
+  }
   char buf[1600];
   std::snprintf(
       buf, sizeof buf,
-      "Simulated scenario '%s' with seed %llu%s: %.1f s at %.4f N %.4f E %.1f m (year %.2f); "
-      "path %.0f m, top speed %.1f m/s, height range %.2f m. IMU %zu samples at %.0f Hz "
-      "(gyro bias %.2f deg/h, ARW %.3f deg/sqrt(h), accel bias %.2f mg, VRW %.3f m/s/sqrt(h), "
-      "temperature %.1f -> %.1f C); GPS %zu fixes at %.0f Hz (lever arm [%.2f %.2f %.2f] m, "
-      "sigma %.3f/%.3f m, %.3f m/s, latency %.3f s); magnetometer %zu samples at %.0f Hz "
-      "(hard iron [%.0f %.0f %.0f] nT, noise %.0f nT, model error %.0f nT).",
-      sc.name.c_str(), static_cast<unsigned long long>(sim.seed),
-      sc.perfect ? " (error-free sensors)" : "", sim.duration_s, o.lat_rad / kDeg,
+      "Simulated scenario '%s' with seed %llu: %.1f s at %.4f N %.4f E %.1f m (year %.2f); "
+      "path %.0f m, top speed %.1f m/s, height range %.2f m. IMU %zu samples at %.0f Hz (%s, "
+      "temperature %.1f -> %.1f C); GPS %zu fixes at %.0f Hz (lever arm [%.2f %.2f %.2f] m, %s, "
+      "latency %.3f s); magnetometer %zu samples at %.0f Hz (%s).",
+      sc.name.c_str(), static_cast<unsigned long long>(sim.seed), sim.duration_s, o.lat_rad / kDeg,
       o.lon_rad / kDeg, o.h_m, sc.decimal_year, path_m, max_speed, h_max - h_min, sim.imu.size(),
-      sc.imu.rate_hz, sc.imu.gyro_bias_radps / kDeg * 3600.0,
-      sc.imu.gyro_arw_rad_per_sqrts / kDeg * 60.0, sc.imu.accel_bias_mps2 / 9.80665e-3,
-      sc.imu.accel_vrw_mps_per_sqrts * 60.0, sim.sensor_truth.front().temp_a_C.x(),
+      sc.imu.rate_hz, imu_levels, sim.sensor_truth.front().temp_a_C.x(),
       sim.sensor_truth.back().temp_a_C.x(), sim.gps.size(), sc.gps.rate_hz,
-      sc.gps.lever_arm_b_m.x(), sc.gps.lever_arm_b_m.y(), sc.gps.lever_arm_b_m.z(),
-      sc.gps.sigma_horizontal_m, sc.gps.sigma_vertical_m, sc.gps.sigma_velocity_mps,
-      sc.gps.latency_s, sim.mag.size(), sc.mag.rate_hz, hi.x(), hi.y(), hi.z(),
-      sc.perfect ? 0.0 : sc.mag.noise_nT, sc.perfect ? 0.0 : sc.mag.model_error_nT);
+      sc.gps.lever_arm_b_m.x(), sc.gps.lever_arm_b_m.y(), sc.gps.lever_arm_b_m.z(), gps_levels,
+      sc.gps.latency_s, sim.mag.size(), sc.mag.rate_hz, mag_levels);
   return buf;
 }
 
