@@ -41,9 +41,9 @@ struct ImuConfig {
   // for a random walk the rate (unit/sqrt(s)); for Gauss-Markov the
   // steady-state sigma (unit).
   double accel_bias_sigma_mps2 = 1e-3 * 9.80665;
-  double accel_bias_process = 1e-5;
+  double accel_bias_process = 0.01 * (9.80665e-3 / 60.0);  // 0.01 mg/sqrt(h)
   double gyro_bias_sigma_radps = 1.0 * M_PI / 180.0 / 3600.0;
-  double gyro_bias_process = 1e-7;
+  double gyro_bias_process = 0.01 * (M_PI / 180.0 / 3600.0 / 60.0);  // 0.01 deg/h/sqrt(h)
   double accel_scale_sigma = 1e-4;
   double accel_nonorth_sigma = 1e-4;
   double gyro_scale_sigma = 1e-4;
@@ -87,7 +87,7 @@ struct ConstraintConfig {
   bool zaru = true;
   bool nhc = true;
   double zupt_sigma_mps = 0.01;
-  double zaru_sigma_radps = 1e-4;
+  double zaru_sigma_radps = 20.0 * (M_PI / 180.0 / 3600.0);  // 20 deg/h
   double nhc_sigma_mps = 0.05;
   double nhc_rate_hz = 10.0;
   double nhc_min_speed_mps = 1.0;  // constraint applied only while moving

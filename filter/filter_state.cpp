@@ -50,6 +50,17 @@ StateVector boxminus(const FilterState& a, const FilterState& b, const StateLayo
   return d;
 }
 
+void block_values(const FilterState& x, Block b, double* out) {
+  StateSelection all;
+  all.accel_scale = all.accel_nonorth = all.gyro_scale = all.gyro_misalign = true;
+  all.accel_temp = all.mag_bias = all.lever_arm = all.gps_time_offset = true;
+  static const StateLayout full(all);
+  for_each_additive(x, full, [&](int off, int size, const double* v) {
+    if (off == full.at(b))
+      for (int k = 0; k < size; ++k) out[k] = v[k];
+  });
+}
+
 Eigen::Matrix3d so3_left_jacobian(const Eigen::Vector3d& phi) {
   const double a = phi.norm();
   const Eigen::Matrix3d S = skew(phi);

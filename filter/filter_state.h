@@ -25,6 +25,10 @@ FilterState boxplus(const FilterState& x, const StateVector& dx, const StateLayo
 /// a (-) b: the error state dx with b (+) dx == a (attitude by the SO(3) log).
 StateVector boxminus(const FilterState& a, const FilterState& b, const StateLayout& L);
 
+/// The values of one additive block of x (block_size(b) of them) into out.
+/// Attitude is not additive: asking for it writes nothing.
+void block_values(const FilterState& x, Block b, double* out);
+
 /// Left Jacobian of SO(3): Exp(phi + e) ~= Exp(J_l(phi) e) Exp(phi).
 /// Barfoot, "State Estimation for Robotics", eq. 7.77.
 Eigen::Matrix3d so3_left_jacobian(const Eigen::Vector3d& phi);

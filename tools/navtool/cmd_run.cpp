@@ -1,0 +1,89 @@
+// navtool run: the filter forward over recorded files.
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "filter/magnetic_field.h"
+#include "tools/io/input_format.h"
+#include "tools/io/mag_csv.h"
+#include "tools/navtool/commands.h"
+#include "tools/post/runner.h"
+#include "tools/post/solution_csv.h"
+
+namespace navd::tool {
+namespace {
+
+struct RunArgs {
+  std::string config, imu, gps, mag, out, format = "csv";
+  double until_s = std::numeric_limits<double>::infinity();
+};
+
+void print_progress(double f) {
+  std::fprintf(stderr, "\r[%-50s] %3d%%", std::string(static_cast<int>(f * 50), '#').c_str(),
+               static_cast<int>(f * 100));
+  if (f >= 1.0) std::fputc('\n', stderr);
+}
+
+int run(const RunArgs& a) {
+  const NavdConfig cfg = load_config(a.config);
+  const io::InputFormat format = io::parse_input_format(a.format);
+  post::RunInputs in;
+  auto imu = io::read_imu(a.imu, format);
+  auto gps = io::read_gps(a.gps, format);
+  in.imu = std::move(imu.data);
+  in.gps = std::move(gps.data);
+  std::cerr << imu.report.summary() << "\n" << gps.report.summary() << "\n";
+  if (!a.mag.empty()) {
+    auto mag = io::read_mag_csv(a.mag);
+    in.mag = std::move(mag.data);
+    std::cerr << mag.report.summary() << "\n";
+  }
+  std::unique_ptr<MagneticReference> ref;
+  if (cfg.filter.mag.mode != MagMode::Off) {
+    if (in.mag.empty())
+      std::cerr << "navtool run: no magnetometer data (--mag): the magnetometer is not used\n";
+    ref = std::make_unique<MagneticReference>(MagneticReference::from_config(cfg.filter));
+  }
+
+  const StateLayout layout(cfg.filter.states);
+  post::SolutionCsvWriter out(a.out, layout, cfg.output.covariance, "navtool run --config " + a.config);
+  std::unique_ptr<std::ofstream> nis;
+  if (!cfg.output.nis_log.empty()) {
+    nis = std::make_unique<std::ofstream>(cfg.output.nis_log);
+    if (!*nis) throw std::runtime_error(cfg.output.nis_log + ": cannot create the NIS log ([output] nis_log)");
+    *nis << "t_s,type,dim,nis,accepted\n";
+  }
+  post::RunOptions opt;
+  opt.until_s = a.until_s;
+  if (isatty(STDERR_FILENO)) opt.progress = print_progress;
+  post::RunSinks sinks;
+  sinks.solution = [&](const Solution& s) { out.write(s); };
+  if (nis)
+    sinks.update = [&](const UpdateRecord& u) {
+      *nis << ns_to_s(u.t_ns) << ',' << meas_type_name(u.type) << ',' << u.dim << ',' << u.nis << ','
+           << (u.accepted ? 1 : 0) << '\n';
+    };
+  const post::RunResult r = post::run_navigator(cfg, ref.get(), in, opt, sinks);
+  out.close();
+  std::cerr << post::run_summary(r) << "\n";
+  return r.solutions > 0 ? 0 : 3;
+}
+
+NAVTOOL_COMMAND([](CLI::App& app) {
+  auto* sub = app.add_subcommand("run", "Run the filter forward over recorded files and write solution.csv");
+  auto a = std::make_shared<RunArgs>();
+  sub->add_option("--config", a->config, "navd.toml")->required();
+  sub->add_option("--imu", a->imu, "imu.csv (or the KF-GINS IMU file)")->required();
+  sub->add_option("--gps", a->gps, "gps.csv (or the KF-GINS GNSS file)")->required();
+  sub->add_option("--mag", a->mag, "mag.csv");
+  sub->add_option("--out", a->out, "solution.csv to write")->required();
+  sub->add_option("--format", a->format, "input format: csv or kf-gins");
+  sub->add_option("--until", a->until_s, "ignore inputs after this time (s)");
+  set_action(sub, [a] { return run(*a); });
+});
+
+}  // namespace
+}  // namespace navd::tool
