@@ -24,7 +24,9 @@ ColumnSpec column_spec(std::string name) {
   if (name == "status" || name == "fix") return fixed(0);
   if (ends_with(name, "_deg")) return fixed(6);
   if (ends_with(name, "_m")) return fixed(5);
-  if (ends_with(name, "_mps")) return fixed(6);
+  // Velocity increments (dv_x_mps, ...) are a thousand times smaller than
+  // velocities and need significant digits, not decimals.
+  if (ends_with(name, "_mps") && name.compare(0, 3, "dv_") != 0) return fixed(6);
   return ColumnSpec{std::move(name), Notation::General, 12};
 }
 

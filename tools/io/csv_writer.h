@@ -24,7 +24,8 @@ struct ColumnSpec {
 /// The format navd writes a column with, chosen from the unit in its name so
 /// that the rounding stays far below the accuracies navd is tested to:
 /// t_s, t_rx_s and lat/lon in degrees with 9 decimals (1 ns, ~0.1 mm), other
-/// angles in degrees with 6, lengths in m with 5, speeds in m/s with 6, the
+/// angles in degrees with 6, lengths in m with 5, speeds in m/s with 6 (not
+/// the velocity increments dv_*), the
 /// integer columns status and fix with none; anything else (sensor data,
 /// covariances, estimated parameters) with 12 significant digits.
 ColumnSpec column_spec(std::string name);
