@@ -1,13 +1,13 @@
 // Scenario files: the built-ins load, a user motion file takes the van's
 // sensor defaults, and bad files are rejected with the file, line and key.
+#include "tools/sim/scenario.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-
-#include "tools/sim/scenario.h"
 
 namespace navd::sim {
 namespace {
@@ -58,7 +58,8 @@ yaw_change_deg = 90
 roll_deg = 2
 [[segment]]
 duration_s = 4
-)", "user.toml");
+)",
+                                    "user.toml");
   ASSERT_EQ(s.motion.segments.size(), 3u);
   EXPECT_DOUBLE_EQ(s.motion.segments[0].ramp_s, 2.0);
   EXPECT_DOUBLE_EQ(s.motion.segments[1].speed_mps, 5.0);  // unchanged target
@@ -89,8 +90,9 @@ TEST(Scenario, BadInputNamesFileLineAndKey) {
             "user.toml:2: gps.sigma_vertical_m: must not be negative");
   EXPECT_NE(error_of("[[segment]]\nduration_s = 5\nramp_s = 3\n").find("segment[1].ramp_s"),
             std::string::npos);
-  EXPECT_NE(error_of("[[segment]]\nspeed_mps = 3\n").find("segment[1].duration_s: must be positive"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("[[segment]]\nspeed_mps = 3\n").find("segment[1].duration_s: must be positive"),
+      std::string::npos);
   EXPECT_NE(error_of("name = \"x\"\n").find("has no motion"), std::string::npos);
   EXPECT_NE(error_of("motion = \"van\"\n[[segment]]\nduration_s = 5\n").find("not both"),
             std::string::npos);

@@ -32,7 +32,8 @@ struct Stats {
   }
   Eigen::Vector3d mean() const { return sum / n; }
   Eigen::Vector3d std() const {
-    return (sum2 / n - mean().cwiseProduct(mean())).cwiseMax(0.0).cwiseSqrt() * std::sqrt(n / (n - 1.0));
+    return (sum2 / n - mean().cwiseProduct(mean())).cwiseMax(0.0).cwiseSqrt() *
+           std::sqrt(n / (n - 1.0));
   }
 };
 
@@ -169,7 +170,8 @@ TEST(GpsModel, NoiseMatchesSigmasAndTheAntennaMovesWithTheLeverArm) {
 TEST(MagModel, NoiseMatchesAndTheErrorFreeReadingIsTheTrueField) {
   const Scenario sc = load_scenario("van");
   const Trajectory traj(sc.motion);
-  MagModel mag(sc.mag, false, wmm(), sc.decimal_year, 13), exact(sc.mag, true, wmm(), sc.decimal_year, 13);
+  MagModel mag(sc.mag, false, wmm(), sc.decimal_year, 13),
+      exact(sc.mag, true, wmm(), sc.decimal_year, 13);
   EXPECT_EQ(exact.model_error_n_nT(), Eigen::Vector3d::Zero());
   EXPECT_GT(mag.model_error_n_nT().norm(), 1.0);
   Stats noise;

@@ -20,8 +20,8 @@ namespace navd::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-const char* const kFiles[] = {"imu.csv", "gps.csv", "mag.csv", "truth.csv", "truth_sensors.csv",
-                              "navd.toml"};
+const char* const kFiles[] = {"imu.csv",   "gps.csv",           "mag.csv",
+                              "truth.csv", "truth_sensors.csv", "navd.toml"};
 
 std::string read(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -119,11 +119,12 @@ TEST(Simulation, ErrorFreeImuIsConsistentWithTheTruth) {
   Scenario sc = load_scenario("van");
   sc.perfect = true;
   const Simulation sim = simulate(sc, 1, 160.0);
-  const InertialError rest = free_inertial(sim, 0, 11000);  // 0..55 s at rest
+  const InertialError rest = free_inertial(sim, 0, 11000);       // 0..55 s at rest
   const InertialError drive = free_inertial(sim, 11000, 31000);  // 55..155 s: drive, circle, hill
-  std::printf("free inertial at rest 55 s: %.3g m, %.3g m/s, %.3g rad; driving 100 s: %.3g m, "
-              "%.3g m/s, %.3g rad\n",
-              rest.r_m, rest.v_mps, rest.att_rad, drive.r_m, drive.v_mps, drive.att_rad);
+  std::printf(
+      "free inertial at rest 55 s: %.3g m, %.3g m/s, %.3g rad; driving 100 s: %.3g m, "
+      "%.3g m/s, %.3g rad\n",
+      rest.r_m, rest.v_mps, rest.att_rad, drive.r_m, drive.v_mps, drive.att_rad);
   EXPECT_LT(rest.r_m, 1e-4);
   EXPECT_LT(rest.att_rad, 1e-9);
   EXPECT_LT(drive.r_m, 0.01);

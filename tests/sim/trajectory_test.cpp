@@ -1,6 +1,8 @@
 // The true trajectory: its analytic velocity, acceleration and body rate are
 // the derivatives of its position and attitude, and the built-in scenarios
 // have the shape they promise.
+#include "tools/sim/trajectory.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "filter/earth.h"
 #include "filter/rotation.h"
 #include "tools/sim/scenario.h"
-#include "tools/sim/trajectory.h"
 
 namespace navd::sim {
 namespace {
@@ -42,7 +43,8 @@ TEST(Trajectory, AnalyticDerivativesMatchNumericalDifferentiation) {
     max_dae = std::max(max_dae, (derivative(v_e, t, 1e-3) - s.a_e_mps2).norm());
     // C_b(t+h) = C_b(t-h) Exp(2h w) to second order, w in body axes at t.
     const double h = 1e-3;
-    const Eigen::Vector3d w = rot_log(traj.at(t - h).C_b_n0.transpose() * traj.at(t + h).C_b_n0) / (2 * h);
+    const Eigen::Vector3d w =
+        rot_log(traj.at(t - h).C_b_n0.transpose() * traj.at(t + h).C_b_n0) / (2 * h);
     max_dw = std::max(max_dw, (w - s.w_eb_b_radps).norm());
     max_a = std::max(max_a, s.a_n0_mps2.norm());
   }
@@ -90,7 +92,8 @@ TEST(Trajectory, VanScenarioHasItsShape) {
   EXPECT_DOUBLE_EQ(traj.motion_duration_s(), 600.0);
   const double h0 = sc.motion.origin.h_m;
   double t_move = -1, t_turn = -1, max_rate = 0, min_rate = 0, max_dh = 0, min_long_acc = 0;
-  double max_speed = 0, max_lateral_b = 0, max_vertical_b = 0, max_dive_b = 0, yaw_left = 0, yaw_right = 0;
+  double max_speed = 0, max_lateral_b = 0, max_vertical_b = 0, max_dive_b = 0, yaw_left = 0,
+         yaw_right = 0;
   const double dt = 0.01;
   for (double t = 0.0; t <= 600.0; t += dt) {
     const TruthState s = traj.at(t);
@@ -124,7 +127,7 @@ TEST(Trajectory, VanScenarioHasItsShape) {
   EXPECT_GT(max_dh, 1.0);  // the hill is there
   EXPECT_NEAR(max_speed, 15.0, 0.1);
   EXPECT_NEAR(min_long_acc, -6.0, 0.3);  // the hard brake
-  EXPECT_LT(max_lateral_b, 1e-9);  // no sideslip: the non-holonomic constraint holds
+  EXPECT_LT(max_lateral_b, 1e-9);        // no sideslip: the non-holonomic constraint holds
   EXPECT_LT(max_vertical_b, 1e-9);
   EXPECT_LT(max_dive_b, 12.0 * std::sin(1.5 * kDeg));
   const TruthState end = traj.at(600.0);
@@ -135,9 +138,10 @@ TEST(Trajectory, VanScenarioHasItsShape) {
 
 TEST(Trajectory, StaticScenarioVisitsTheThreeAttitudes) {
   const Trajectory traj(load_scenario("static").motion);
-  const struct { double t, roll_deg, pitch_deg; } visits[] = {
-      {10.0, 0.0, 0.0}, {170.0, 0.0, 0.0}, {210.0, -30.0, 0.0}, {370.0, -30.0, 0.0},
-      {410.0, 0.0, -30.0}, {575.0, 0.0, -30.0}};
+  const struct {
+    double t, roll_deg, pitch_deg;
+  } visits[] = {{10.0, 0.0, 0.0},    {170.0, 0.0, 0.0},   {210.0, -30.0, 0.0},
+                {370.0, -30.0, 0.0}, {410.0, 0.0, -30.0}, {575.0, 0.0, -30.0}};
   for (const auto& v : visits) {
     const TruthState s = traj.at(v.t);
     EXPECT_NEAR(local_rpy(s).x(), v.roll_deg * kDeg, 1e-9) << "t = " << v.t;

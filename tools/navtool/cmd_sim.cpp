@@ -35,10 +35,13 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   auto* sub = app.add_subcommand("sim", "Simulate IMU, GPS and magnetometer data with truth");
   auto opts = std::make_shared<Opts>();
   std::string names;
-  for (const auto& n : navd::sim::builtin_scenario_names()) names += (names.empty() ? "" : ", ") + n;
-  sub->add_option("--scenario", opts->scenario, "built-in scenario (" + names + ") or a scenario TOML file")
+  for (const auto& n : navd::sim::builtin_scenario_names())
+    names += (names.empty() ? "" : ", ") + n;
+  sub->add_option("--scenario", opts->scenario,
+                  "built-in scenario (" + names + ") or a scenario TOML file")
       ->required();
-  sub->add_option("--seed", opts->seed, "random seed (same seed, same data)")->capture_default_str();
+  sub->add_option("--seed", opts->seed, "random seed (same seed, same data)")
+      ->capture_default_str();
   sub->add_option("--out", opts->out, "output directory")->required();
   sub->add_option("--duration", opts->duration_s, "simulated time in s (default: the scenario's)")
       ->check(CLI::PositiveNumber);

@@ -8,13 +8,17 @@
 #define NAVSIM_SCENARIO_DIR NAVD_MAGNETIC_DIR_BUILD "/../../tools/sim/scenarios"
 #endif
 
-#define NAVSIM_EMBED(sym, file)                                       \
-  __asm__(".pushsection .rodata\n"                                   \
-          ".global " #sym "\n" #sym ":\n"                            \
-          ".incbin \"" NAVSIM_SCENARIO_DIR "/" file "\"\n"           \
-          ".global " #sym "_end\n" #sym "_end:\n"                    \
-          ".popsection\n");                                          \
-  extern "C" const char sym[];                                       \
+#define NAVSIM_EMBED(sym, file)                 \
+  __asm__(                                      \
+      ".pushsection .rodata\n"                  \
+      ".global " #sym "\n" #sym                 \
+      ":\n"                                     \
+      ".incbin \"" NAVSIM_SCENARIO_DIR "/" file \
+      "\"\n"                                    \
+      ".global " #sym "_end\n" #sym             \
+      "_end:\n"                                 \
+      ".popsection\n");                         \
+  extern "C" const char sym[];                  \
   extern "C" const char sym##_end[]
 
 NAVSIM_EMBED(navsim_scenario_van, "van.toml");

@@ -11,7 +11,9 @@ enum Stream : std::uint32_t { kMagStream = 3 };
 
 MagModel::MagModel(const MagLevels& levels, bool perfect, MagneticReference reference,
                    double decimal_year, std::uint64_t seed)
-    : levels_(levels), reference_(std::move(reference)), decimal_year_(decimal_year),
+    : levels_(levels),
+      reference_(std::move(reference)),
+      decimal_year_(decimal_year),
       normal_(seed, kMagStream) {
   if (perfect) {
     levels_.soft_iron.setIdentity();

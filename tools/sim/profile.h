@@ -23,9 +23,9 @@ struct ProfileValue {
 
 /// One piece of a channel over [0, duration_s] (local time).
 struct ProfilePiece {
-  double start = 0.0;     // value at the start of the piece
-  double delta = 0.0;     // change over the piece
-  double ramp_s = 0.0;    // rise/fall time of the rate, 0 < ramp_s <= duration_s / 2
+  double start = 0.0;   // value at the start of the piece
+  double delta = 0.0;   // change over the piece
+  double ramp_s = 0.0;  // rise/fall time of the rate, 0 < ramp_s <= duration_s / 2
   double duration_s = 0.0;
 
   /// Value and rate at local time tau in [0, duration_s] (clamped).

@@ -13,7 +13,8 @@ namespace navd::sim {
 class Normal {
  public:
   Normal(std::uint64_t seed, std::uint32_t stream) {
-    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), stream};
+    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                      stream};
     engine_.seed(seq);
   }
 

@@ -1,11 +1,13 @@
 #include "tools/sim/scenario.h"
 
+#include <toml++/toml.h>
+
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <toml++/toml.h>
+#include <utility>
 
 #include "filter/rotation.h"
 #include "tools/sim/builtin_scenarios.h"
@@ -23,9 +25,11 @@ class TableReader {
   TableReader(const toml::table& t, std::string prefix, const std::string& source)
       : t_(t), prefix_(std::move(prefix)), source_(source) {}
 
-  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& why) const {
+  [[noreturn]] void fail(const toml::node* n, const std::string& key,
+                         const std::string& why) const {
     const auto line = n ? n->source().begin.line : t_.source().begin.line;
-    throw std::runtime_error(source_ + ":" + std::to_string(line) + ": " + prefix_ + key + ": " + why);
+    throw std::runtime_error(source_ + ":" + std::to_string(line) + ": " + prefix_ + key + ": " +
+                             why);
   }
 
   const toml::node* get(const std::string& key) {
@@ -131,16 +135,19 @@ void read_site(TableReader r, Scenario& s) {
 void read_imu(TableReader r, const std::string& source, ImuLevels& m, TemperatureLevels& tl) {
   constexpr double kDegPerH = kDeg / 3600.0;
   m.rate_hz = r.positive("rate_hz", m.rate_hz);
-  m.gyro_bias_radps = r.non_negative("gyro_bias_deg_per_h", m.gyro_bias_radps / kDegPerH) * kDegPerH;
+  m.gyro_bias_radps =
+      r.non_negative("gyro_bias_deg_per_h", m.gyro_bias_radps / kDegPerH) * kDegPerH;
   m.accel_bias_mps2 = r.non_negative("accel_bias_mg", m.accel_bias_mps2 / 1e-3 / kG) * 1e-3 * kG;
   m.gyro_bias_instability_radps =
       r.non_negative("gyro_bias_instability_deg_per_h", m.gyro_bias_instability_radps / kDegPerH) *
       kDegPerH;
   m.accel_bias_instability_mps2 =
-      r.non_negative("accel_bias_instability_mg", m.accel_bias_instability_mps2 / 1e-3 / kG) * 1e-3 * kG;
+      r.non_negative("accel_bias_instability_mg", m.accel_bias_instability_mps2 / 1e-3 / kG) *
+      1e-3 * kG;
   m.bias_tau_s = r.positive("bias_tau_s", m.bias_tau_s);
   m.gyro_arw_rad_per_sqrts =
-      r.non_negative("gyro_arw_deg_per_sqrt_h", m.gyro_arw_rad_per_sqrts / kDeg * 60.0) * kDeg / 60.0;
+      r.non_negative("gyro_arw_deg_per_sqrt_h", m.gyro_arw_rad_per_sqrts / kDeg * 60.0) * kDeg /
+      60.0;
   m.accel_vrw_mps_per_sqrts =
       r.non_negative("accel_vrw_mps_per_sqrt_h", m.accel_vrw_mps_per_sqrts * 60.0) / 60.0;
   m.accel_scale_sigma = r.non_negative("accel_scale_ppm", m.accel_scale_sigma * 1e6) * 1e-6;
@@ -175,7 +182,8 @@ void read_gps(TableReader r, GpsLevels& g) {
 
 void read_mag(TableReader r, MagLevels& m) {
   m.rate_hz = r.positive("rate_hz", m.rate_hz);
-  const Eigen::Vector3d rpy = r.vector3("mag_to_body_rpy_deg", C_b_n_to_euler(m.C_m_b) / kDeg) * kDeg;
+  const Eigen::Vector3d rpy =
+      r.vector3("mag_to_body_rpy_deg", C_b_n_to_euler(m.C_m_b) / kDeg) * kDeg;
   m.C_m_b = euler_to_C_b_n(rpy(0), rpy(1), rpy(2));
   m.hard_iron_nT = r.vector3("hard_iron_nT", m.hard_iron_nT);
   m.soft_iron = r.matrix3("soft_iron", m.soft_iron);
@@ -207,8 +215,10 @@ std::vector<Segment> read_segments(const toml::node* list, const std::string& so
     s.grade_rad = r.number("grade_deg", prev.grade_rad / kDeg) * kDeg;
     s.pitch_rad = r.number("pitch_deg", prev.pitch_rad / kDeg) * kDeg;
     s.roll_rad = r.number("roll_deg", prev.roll_rad / kDeg) * kDeg;
-    for (const double angle : {s.grade_rad, s.pitch_rad, s.roll_rad}) {
-      if (std::abs(angle) > 80.0 * kDeg) r.fail(nullptr, "", "grade, pitch and roll must stay within +-80 deg");
+    const std::pair<const char*, double> angles[] = {
+        {"grade_deg", s.grade_rad}, {"pitch_deg", s.pitch_rad}, {"roll_deg", s.roll_rad}};
+    for (const auto& [key, angle] : angles) {
+      if (std::abs(angle) > 80.0 * kDeg) r.fail(nullptr, key, "must stay within +-80 deg");
     }
     s.label = r.string("label", "");
     r.finish();
@@ -242,7 +252,8 @@ Scenario parse(std::string_view text, const std::string& source, bool allow_moti
   s.decimal_year = r.number("decimal_year", s.decimal_year);
   s.perfect = r.boolean("perfect", false);
   if (const toml::table* t = r.table("site")) read_site(TableReader(*t, "site.", source), s);
-  if (const toml::table* t = r.table("imu")) read_imu(TableReader(*t, "imu.", source), source, s.imu, s.temperature);
+  if (const toml::table* t = r.table("imu"))
+    read_imu(TableReader(*t, "imu.", source), source, s.imu, s.temperature);
   if (const toml::table* t = r.table("gps")) read_gps(TableReader(*t, "gps.", source), s.gps);
   if (const toml::table* t = r.table("mag")) read_mag(TableReader(*t, "mag.", source), s.mag);
 
@@ -250,8 +261,10 @@ Scenario parse(std::string_view text, const std::string& source, bool allow_moti
   const toml::node* segments = r.get("segment");
   if (!motion_ref.empty()) {
     const BuiltinScenario* b = allow_motion_ref ? find_builtin(motion_ref) : nullptr;
-    if (!b) r.fail(root.get("motion"), "motion", "not a built-in scenario without its own `motion` key");
-    if (segments) r.fail(segments, "motion", "give either `motion` or [[segment]] tables, not both");
+    if (!b)
+      r.fail(root.get("motion"), "motion", "not a built-in scenario without its own `motion` key");
+    if (segments)
+      r.fail(segments, "motion", "give either `motion` or [[segment]] tables, not both");
     const Scenario base = parse(b->text, "builtin:" + b->name, false);
     s.motion.segments = base.motion.segments;
     if (!root.get("site") || !root["site"]["initial_yaw_deg"]) {
@@ -281,8 +294,8 @@ Scenario load_scenario(const std::string& name_or_path) {
   if (!in) {
     std::string names;
     for (const auto& n : builtin_scenario_names()) names += (names.empty() ? "" : ", ") + n;
-    throw std::runtime_error("scenario '" + name_or_path + "': neither a built-in scenario (" + names +
-                             ") nor a readable file");
+    throw std::runtime_error("scenario '" + name_or_path + "': neither a built-in scenario (" +
+                             names + ") nor a readable file");
   }
   std::ostringstream text;
   text << in.rdbuf();

@@ -29,7 +29,7 @@ struct Segment {
 };
 
 struct Motion {
-  Geodetic origin;              // site: origin of the local tangent frame
+  Geodetic origin;  // site: origin of the local tangent frame
   double initial_yaw_rad = 0.0;
   std::vector<Segment> segments;
 };
@@ -78,9 +78,11 @@ struct MagLevels {
   double rate_hz = 50.0;
   Eigen::Matrix3d C_m_b = Eigen::Matrix3d::Identity();
   Eigen::Vector3d hard_iron_nT{3000.0, -2000.0, 500.0};
+  // clang-format off
   Eigen::Matrix3d soft_iron = (Eigen::Matrix3d() << 1.03, 0.02, -0.01,
                                                     0.02, 0.97, 0.015,
                                                     -0.01, 0.015, 1.01).finished();
+  // clang-format on
   double noise_nT = 20.0;
   double model_error_nT = 30.0;  // sigma per axis of the fixed reference-field error
 };
@@ -88,9 +90,9 @@ struct MagLevels {
 struct Scenario {
   std::string name;
   std::string description;
-  double duration_s = 0.0;     // 0: the motion's length; longer: rest at the end
+  double duration_s = 0.0;  // 0: the motion's length; longer: rest at the end
   double decimal_year = 2026.95;
-  bool perfect = false;        // no sensor errors and no noise at all
+  bool perfect = false;  // no sensor errors and no noise at all
   Motion motion;
   ImuLevels imu;
   TemperatureLevels temperature;

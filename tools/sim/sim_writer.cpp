@@ -25,8 +25,16 @@ void write_truth(const std::string& path, const std::vector<NavState>& truth,
     const Eigen::Matrix3d C_e_n = earth::C_n_e(g.lat_rad, g.lon_rad).transpose();
     const Eigen::Vector3d v_n = C_e_n * s.v_e_mps;
     const Eigen::Vector3d rpy = C_b_n_to_euler(C_e_n * s.q_b_e.toRotationMatrix()) * kRadToDeg;
-    const double row[] = {ns_to_s(s.t_ns), g.lat_rad * kRadToDeg, g.lon_rad * kRadToDeg, g.h_m,
-                          v_n.x(), v_n.y(), v_n.z(), rpy.x(), rpy.y(), rpy.z()};
+    const double row[] = {ns_to_s(s.t_ns),
+                          g.lat_rad * kRadToDeg,
+                          g.lon_rad * kRadToDeg,
+                          g.h_m,
+                          v_n.x(),
+                          v_n.y(),
+                          v_n.z(),
+                          rpy.x(),
+                          rpy.y(),
+                          rpy.z()};
     out.write_row(row);
   }
   out.close();
@@ -52,6 +60,7 @@ void write_sensor_truth(const std::string& path, const std::vector<SensorTruth>&
 }  // namespace
 
 const std::vector<std::string>& truth_sensor_columns() {
+  // clang-format off
   static const std::vector<std::string> c = {
       "t_s",
       "bias_ax_mps2", "bias_ay_mps2", "bias_az_mps2",
@@ -62,6 +71,7 @@ const std::vector<std::string>& truth_sensor_columns() {
       "misalign_g_xy", "misalign_g_xz", "misalign_g_yx",
       "misalign_g_yz", "misalign_g_zx", "misalign_g_zy",
       "temp_ax_C", "temp_ay_C", "temp_az_C"};
+  // clang-format on
   return c;
 }
 
@@ -70,8 +80,11 @@ void write_simulation(const Simulation& sim, const std::string& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the directory: " + ec.message());
   const std::string comment = "navtool sim --scenario " + sim.scenario.name + " --seed " +
-                              std::to_string(sim.seed) + (sim.scenario.perfect ? " (error-free)" : "");
-  const auto path = [&dir](const char* name) { return (std::filesystem::path(dir) / name).string(); };
+                              std::to_string(sim.seed) +
+                              (sim.scenario.perfect ? " (error-free)" : "");
+  const auto path = [&dir](const char* name) {
+    return (std::filesystem::path(dir) / name).string();
+  };
   io::write_imu_csv(path("imu.csv"), sim.imu, comment);
   io::write_gps_csv(path("gps.csv"), sim.gps, comment);
   io::write_mag_csv(path("mag.csv"), sim.mag, comment);

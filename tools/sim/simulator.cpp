@@ -102,8 +102,8 @@ Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duratio
   sim.config = make_config(scenario, imu, mag);
 
   const std::int64_t end_ns = s_to_ns(sim.duration_s);
-  const auto keep_every = std::max<std::int64_t>(
-      1, std::llround(scenario.imu.rate_hz / kSensorTruthRate_hz));
+  const auto keep_every =
+      std::max<std::int64_t>(1, std::llround(scenario.imu.rate_hz / kSensorTruthRate_hz));
   const auto n_imu = static_cast<std::size_t>(sim.duration_s * scenario.imu.rate_hz) + 1;
   sim.imu.reserve(n_imu);
   sim.truth.reserve(n_imu);
@@ -132,17 +132,19 @@ std::string summary(const Simulation& sim) {
   }
   const Geodetic& o = sc.motion.origin;
   const Eigen::Vector3d& hi = sim.config.filter.mag.hard_iron_nT;
-  char imu_levels[300] = "error-free", gps_levels[200] = "error-free", mag_levels[200] = "error-free";
+  char imu_levels[300] = "error-free", gps_levels[200] = "error-free",
+       mag_levels[200] = "error-free";
   if (!sc.perfect) {
-    std::snprintf(imu_levels, sizeof imu_levels,
-                  "gyro bias %.2f deg/h, ARW %.3f deg/sqrt(h), accel bias %.2f mg, VRW %.3f m/s/sqrt(h)",
-                  sc.imu.gyro_bias_radps / kDeg * 3600.0, sc.imu.gyro_arw_rad_per_sqrts / kDeg * 60.0,
-                  sc.imu.accel_bias_mps2 / 9.80665e-3, sc.imu.accel_vrw_mps_per_sqrts * 60.0);
+    std::snprintf(
+        imu_levels, sizeof imu_levels,
+        "gyro bias %.2f deg/h, ARW %.3f deg/sqrt(h), accel bias %.2f mg, VRW %.3f m/s/sqrt(h)",
+        sc.imu.gyro_bias_radps / kDeg * 3600.0, sc.imu.gyro_arw_rad_per_sqrts / kDeg * 60.0,
+        sc.imu.accel_bias_mps2 / 9.80665e-3, sc.imu.accel_vrw_mps_per_sqrts * 60.0);
     std::snprintf(gps_levels, sizeof gps_levels, "sigma %.3f/%.3f m, %.3f m/s",
                   sc.gps.sigma_horizontal_m, sc.gps.sigma_vertical_m, sc.gps.sigma_velocity_mps);
     std::snprintf(mag_levels, sizeof mag_levels,
-                  "hard iron [%.0f %.0f %.0f] nT, noise %.0f nT, model error %.0f nT", hi.x(), hi.y(),
-                  hi.z(), sc.mag.noise_nT, sc.mag.model_error_nT);
+                  "hard iron [%.0f %.0f %.0f] nT, noise %.0f nT, model error %.0f nT", hi.x(),
+                  hi.y(), hi.z(), sc.mag.noise_nT, sc.mag.model_error_nT);
   }
   char buf[1600];
   std::snprintf(

@@ -30,7 +30,7 @@ struct Simulation {
   std::vector<ImuSample> imu;
   std::vector<GpsSample> gps;
   std::vector<MagSample> mag;
-  std::vector<NavState> truth;         // IMU centre at every IMU epoch
+  std::vector<NavState> truth;            // IMU centre at every IMU epoch
   std::vector<SensorTruth> sensor_truth;  // every IMU epoch decimated to ~kSensorTruthRate_hz
   Eigen::Vector3d mag_model_error_n_nT = Eigen::Vector3d::Zero();
   // Matches the simulated sensors: their noise levels (the nominal ones in

@@ -43,6 +43,12 @@ const GaussLegendre<12>& gauss_legendre() {
 
 constexpr double kMaxKnotSpacing_s = 1.0;
 
+// Index i of the interval [b[i], b[i+1]) holding t, for t within [b.front(), b.back()].
+std::size_t interval_index(const std::vector<double>& b, double t) {
+  const auto it = std::upper_bound(b.begin(), b.end() - 1, t);
+  return static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - b.begin() - 1, 0));
+}
+
 }  // namespace
 
 Eigen::Vector3d TruthState::f_b_mps2() const {
@@ -95,8 +101,7 @@ Trajectory::Trajectory(const Motion& motion) : motion_(motion) {
 
 Trajectory::Channels Trajectory::channels(double t_s) const {
   const double t = std::clamp(t_s, 0.0, starts_.back());
-  const auto it = std::upper_bound(starts_.begin(), starts_.end() - 1, t);
-  const std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - starts_.begin() - 1, 0));
+  const std::size_t i = interval_index(starts_, t);
   const double tau = t - starts_[i];
   const auto& p = pieces_[i];
   // Every rate is zero at a piece's ends, so outside the motion the channels
@@ -133,9 +138,9 @@ TruthState Trajectory::at(double t_s) const {
   s.a_n0_mps2 = c.speed.rate * dir + u * (ddir_dyaw * c.yaw.rate + ddir_dgrade * c.grade.rate);
 
   const double t = std::clamp(t_s, 0.0, starts_.back());
-  const std::size_t k = static_cast<std::size_t>(
-      std::max<std::ptrdiff_t>(std::upper_bound(knots_.begin(), knots_.end() - 1, t) - knots_.begin() - 1, 0));
-  s.p_n0_m = p_knots_[k] + (t > knots_[k] ? integrate_velocity(knots_[k], t) : Eigen::Vector3d::Zero());
+  const std::size_t k = interval_index(knots_, t);
+  s.p_n0_m =
+      p_knots_[k] + (t > knots_[k] ? integrate_velocity(knots_[k], t) : Eigen::Vector3d::Zero());
   // After the motion the vehicle keeps its final (constant) velocity.
   if (t_s > t) s.p_n0_m += s.v_n0_mps * (t_s - t);
 

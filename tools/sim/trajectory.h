@@ -65,7 +65,7 @@ class Trajectory {
   std::vector<double> starts_;  // segment start times; back() is the end
   // Per segment: speed, yaw, grade, pitch, roll pieces.
   std::vector<std::array<ProfilePiece, 5>> pieces_;
-  std::vector<double> knots_;              // quadrature break points
+  std::vector<double> knots_;             // quadrature break points
   std::vector<Eigen::Vector3d> p_knots_;  // p_n0 at the knots
   Eigen::Vector3d r0_e_;
   Eigen::Matrix3d C_n0_e_;
