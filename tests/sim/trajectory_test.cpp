@@ -42,17 +42,17 @@ TEST(Trajectory, AnalyticDerivativesMatchNumericalDifferentiation) {
     max_dve = std::max(max_dve, (derivative(r_e, t, 1e-2) - s.v_e_mps).norm());
     max_dae = std::max(max_dae, (derivative(v_e, t, 1e-3) - s.a_e_mps2).norm());
     // C_b(t+h) = C_b(t-h) Exp(2h w) to second order, w in body axes at t.
-    const double h = 1e-3;
+    const double h = 5e-4;
     const Eigen::Vector3d w =
         rot_log(traj.at(t - h).C_b_n0.transpose() * traj.at(t + h).C_b_n0) / (2 * h);
     max_dw = std::max(max_dw, (w - s.w_eb_b_radps).norm());
     max_a = std::max(max_a, s.a_n0_mps2.norm());
   }
-  EXPECT_LT(max_dv, 1e-9);
+  EXPECT_LT(max_dv, 5e-9);  // rounding of positions of ~1 km in the difference
   EXPECT_LT(max_da, 1e-8);
   EXPECT_LT(max_dve, 1e-6);
   EXPECT_LT(max_dae, 1e-8);
-  EXPECT_LT(max_dw, 1e-7);
+  EXPECT_LT(max_dw, 5e-8);
   EXPECT_GT(max_a, 3.0);  // the samples do cover the dynamics
 }
 
