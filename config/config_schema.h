@@ -176,8 +176,10 @@ void visit_schema(V& v, Config& c) {
            "static when the window's accelerometer std is below");
   v.number("static_gyro_std_deg_per_s", con.static_gyro_std_radps, kDeg, Range::Positive,
            "and the gyro std is below");
+  v.number("static_rate_deg_per_s", con.static_rate_radps, kDeg, Range::Positive,
+           "and the mean rotation rate is below");
   v.number("static_gps_speed_mps", con.static_gps_speed_mps, kSI, Range::Positive,
-           "and the GPS speed (when available) is below");
+           "and the GPS speed, less 3 sigma of its noise, is below");
 
   auto& al = c.filter.align;
   v.section("alignment", "initial alignment");

@@ -95,6 +95,7 @@ struct ConstraintConfig {
   double static_window_s = 0.5;
   double static_accel_std_mps2 = 0.05;
   double static_gyro_std_radps = 0.2 * M_PI / 180.0;
+  double static_rate_radps = 0.05 * M_PI / 180.0;
   double static_gps_speed_mps = 0.05;
 };
 

@@ -194,7 +194,7 @@ void Navigator::process_delayed(const ImuSample& s) {
     while (!gps_buf_.empty() && gps_buf_.front().t_ns <= s.t_ns + half_period_ns_) {
       const GpsSample& g = gps_buf_.front();
       aligner_.add_gps(g);
-      if (g.has_velocity) static_.set_gps_speed(g.v_n_mps.norm(), g.t_ns);
+      if (g.has_velocity) static_.set_gps_speed(g.v_n_mps.norm(), g.sigma_v_mps, g.t_ns);
       gps_buf_.pop();
     }
     static_.add(s.w_ib_b_radps, s.f_b_mps2);
@@ -245,7 +245,7 @@ int Navigator::collect_gps(const ImuSample& s, const MeasurementModel** models, 
   }
   if (!gps_in_epoch_) return 0;
   const GpsSample& g = epoch_gps_;
-  if (g.has_velocity) static_.set_gps_speed(g.v_n_mps.norm(), g.t_ns);
+  if (g.has_velocity) static_.set_gps_speed(g.v_n_mps.norm(), g.sigma_v_mps, g.t_ns);
   const Eigen::Matrix3d C_n_e = earth::C_n_e(g.lat_rad, g.lon_rad);
   const double dt = ns_to_s(g.t_ns - s.t_ns);
   // The acceleration carries the velocity to the time of validity.

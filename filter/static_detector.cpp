@@ -38,8 +38,9 @@ void StaticDetector::add(const Eigen::Vector3d& w, const Eigen::Vector3d& f) {
   next_ = (next_ + 1) % static_cast<int>(window_.size());
 }
 
-void StaticDetector::set_gps_speed(double speed_mps, std::int64_t t_ns) {
+void StaticDetector::set_gps_speed(double speed_mps, double sigma_mps, std::int64_t t_ns) {
   gps_speed_mps_ = speed_mps;
+  gps_sigma_mps_ = sigma_mps;
   gps_t_ns_ = t_ns;
 }
 
@@ -50,8 +51,10 @@ bool StaticDetector::is_static(std::int64_t t_ns) const {
   const Eigen::Vector3d var_f = (sq_f_ * k - (sum_f_ * k).cwiseAbs2()).cwiseMax(0.0);
   if (std::sqrt(var_w.maxCoeff()) > cfg_.static_gyro_std_radps) return false;
   if (std::sqrt(var_f.maxCoeff()) > cfg_.static_accel_std_mps2) return false;
+  if ((sum_w_ * k).norm() > cfg_.static_rate_radps) return false;
   const bool gps_recent = gps_t_ns_ != INT64_MIN && t_ns - gps_t_ns_ < 2'000'000'000;
-  return !gps_recent || gps_speed_mps_ < cfg_.static_gps_speed_mps;
+  // The speed of a receiver at rest is the norm of its velocity noise.
+  return !gps_recent || gps_speed_mps_ - 3.0 * gps_sigma_mps_ < cfg_.static_gps_speed_mps;
 }
 
 }  // namespace navd

@@ -16,7 +16,8 @@ class StaticDetector {
  public:
   StaticDetector(const ConstraintConfig& cfg, double imu_rate_hz);
   void add(const Eigen::Vector3d& w_raw, const Eigen::Vector3d& f_raw);
-  void set_gps_speed(double speed_mps, std::int64_t t_ns);
+  /// speed_mps: GPS speed; sigma_mps: its one-sigma noise per axis.
+  void set_gps_speed(double speed_mps, double sigma_mps, std::int64_t t_ns);
   /// At rest at time t_ns (the time of the last sample added).
   bool is_static(std::int64_t t_ns) const;
   Eigen::Vector3d mean_w() const { return sum_w_ / static_cast<double>(count_); }
@@ -29,7 +30,7 @@ class StaticDetector {
   std::vector<Eigen::Matrix<double, 6, 1>> window_;
   int next_ = 0, count_ = 0;
   Eigen::Vector3d sum_w_, sum_f_, sq_w_, sq_f_;
-  double gps_speed_mps_ = 0.0;
+  double gps_speed_mps_ = 0.0, gps_sigma_mps_ = 0.0;
   std::int64_t gps_t_ns_ = INT64_MIN;
 };
 
