@@ -11,6 +11,9 @@ file(GLOB NAVSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
 add_library(navsim STATIC ${NAVSIM_SOURCES})
 target_include_directories(navsim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(navsim PUBLIC navfilter navio navconfig)
+file(GLOB NAVSIM_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/scenarios/*.toml)
+target_compile_definitions(navsim PRIVATE NAVSIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/sim/scenarios")
+set_source_files_properties(sim/builtin_scenarios.cpp PROPERTIES OBJECT_DEPENDS "${NAVSIM_SCENARIOS}")
 
 file(GLOB NAVPOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.cpp)
 add_library(navpost STATIC ${NAVPOST_SOURCES})

@@ -1,12 +1,9 @@
 #include "tools/sim/builtin_scenarios.h"
 
 // The scenario files are embedded byte for byte by the assembler (.incbin),
-// so the TOML files in tools/sim/scenarios/ stay the single source. Their
-// directory: NAVSIM_SCENARIO_DIR when the build defines it, else found from
-// the source tree's data directory that navfilter's build already names.
-#ifndef NAVSIM_SCENARIO_DIR
-#define NAVSIM_SCENARIO_DIR NAVD_MAGNETIC_DIR_BUILD "/../../tools/sim/scenarios"
-#endif
+// so the TOML files in tools/sim/scenarios/ stay the single source; the
+// build names their directory in NAVSIM_SCENARIO_DIR and rebuilds this file
+// when one of them changes.
 
 #define NAVSIM_EMBED(sym, file)                 \
   __asm__(                                      \
