@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -43,14 +45,35 @@ std::string sh_quote(const std::string& s) {
   return q + "'";
 }
 
+// At most this many buckets of epochs are drawn: a panel is ~600 pixels wide,
+// and gnuplot's cairo terminal takes seconds per 10^5 points.
+constexpr std::size_t kMaxBuckets = 2000;
+
+// Writes the epochs in buckets as two rows each, the minimum and the maximum
+// of every error over the bucket, so that the plot keeps every spike; the
+// sigma is the bucket's largest.
 void write_data(const EvalResult& r, const std::string& path) {
   std::ofstream out(path);
   out.precision(9);
-  for (const auto& ep : r.epochs) {
-    out << ep.t_s;
-    for (int c = 0; c < 9; ++c) out << ' ' << ep.error[c];
-    for (int c = 0; c < 9; ++c) out << ' ' << (std::isfinite(ep.sigma[c]) ? ep.sigma[c] : 0.0);
-    out << '\n';
+  const std::size_t n = r.epochs.size();
+  const std::size_t per_bucket = (n + kMaxBuckets - 1) / kMaxBuckets;
+  for (std::size_t b = 0; b < n; b += per_bucket) {
+    const std::size_t end = std::min(n, b + per_bucket);
+    Vector9d lo = r.epochs[b].error, hi = lo, sigma = Vector9d::Zero();
+    for (std::size_t k = b; k < end; ++k) {
+      const EvalEpoch& ep = r.epochs[k];
+      lo = lo.cwiseMin(ep.error);
+      hi = hi.cwiseMax(ep.error);
+      for (int c = 0; c < 9; ++c) {
+        if (std::isfinite(ep.sigma[c])) sigma[c] = std::max(sigma[c], ep.sigma[c]);
+      }
+    }
+    for (const Vector9d* e : {&lo, &hi}) {
+      out << r.epochs[e == &lo ? b : end - 1].t_s;
+      for (int c = 0; c < 9; ++c) out << ' ' << (*e)[c];
+      for (int c = 0; c < 9; ++c) out << ' ' << sigma[c];
+      out << '\n';
+    }
   }
   if (!out) throw std::runtime_error("cannot write the plot data to " + path);
 }
