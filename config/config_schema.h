@@ -194,6 +194,8 @@ void visit_schema(V& v, Config& c) {
            "initial position sigma");
   v.number("velocity_sigma_mps", al.velocity_sigma_mps, kSI, Range::Positive,
            "initial velocity sigma");
+  v.optional_vec3("initial_position", al.has_initial_position, al.initial_position_deg_deg_m,
+                  "[lat_deg, lon_deg, h_m]: align here when there is no GPS fix");
 
   auto& f = c.filter.filter;
   v.section("filter", "iterated EKF");

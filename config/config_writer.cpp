@@ -99,7 +99,7 @@ class Writer {
     if (present)
       vec3(key, v, c);
     else
-      line(std::string("# ") + key, "[north, east, down]", c);
+      line(std::string("# ") + key, "[x, y, z]", c);
   }
 
   void thermal(const char* key, const ThermalModel& m, const char* c) {

@@ -63,8 +63,19 @@ void Aligner::initial_covariance(const Eigen::Matrix3d& C_n_e, double rp_sigma, 
 }
 
 bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
-  if (!have_gps_ || t_ns - gps_.t_ns > 1'000'000'000) return false;
   const AlignConfig& a = cfg_.align;
+  const bool gps_fresh = have_gps_ && t_ns - gps_.t_ns <= 1'000'000'000;
+  if (!gps_fresh) {
+    if (!a.has_initial_position) return false;
+    // No fix: a static start at the configured position, as if from a fix.
+    constexpr double kDeg = M_PI / 180.0;
+    gps_ = GpsSample{};
+    gps_.t_ns = t_ns;
+    gps_.lat_rad = a.initial_position_deg_deg_m.x() * kDeg;
+    gps_.lon_rad = a.initial_position_deg_deg_m.y() * kDeg;
+    gps_.h_m = a.initial_position_deg_deg_m.z();
+    gps_.has_velocity = false;
+  }
   const Geodetic g{gps_.lat_rad, gps_.lon_rad, gps_.h_m};
   const Eigen::Matrix3d C_n_e = earth::C_n_e(g.lat_rad, g.lon_rad);
   const double speed = gps_.has_velocity ? gps_.v_n_mps.head<2>().norm() : 0.0;
@@ -72,7 +83,7 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
   const bool use_mag = cfg_.mag.mode != MagMode::Off && mag_ref_ != nullptr && n_B_ > 0;
   const bool static_ready = static_since_ns_ >= 0 && n_f_ > 0 &&
                             ns_to_s(last_t_ns_ - static_since_ns_) >= a.static_duration_s && use_mag;
-  const bool motion_ready = gps_.has_velocity && speed >= a.min_speed_mps;
+  const bool motion_ready = gps_fresh && gps_.has_velocity && speed >= a.min_speed_mps;
   const bool want_static = a.mode != AlignMode::InMotion;
   const bool want_motion = a.mode != AlignMode::Static;
 

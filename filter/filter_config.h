@@ -107,6 +107,10 @@ struct AlignConfig {
   double heading_sigma_rad = 2.0 * M_PI / 180.0;
   double position_sigma_m = 1.0;
   double velocity_sigma_mps = 0.1;
+  // Where to align without GPS (a static start with the magnetometer):
+  // latitude and longitude in degrees, height in m, as the config gives them.
+  bool has_initial_position = false;
+  Eigen::Vector3d initial_position_deg_deg_m = Eigen::Vector3d::Zero();
 };
 
 struct FilterOptions {

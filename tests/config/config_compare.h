@@ -52,6 +52,8 @@ class ConfigDiff {
     NAVD_EQ(align.mode), NAVD_EQ(align.static_duration_s), NAVD_EQ(align.min_speed_mps);
     NAVD_EQ(align.roll_pitch_sigma_rad), NAVD_EQ(align.heading_sigma_rad);
     NAVD_EQ(align.position_sigma_m), NAVD_EQ(align.velocity_sigma_mps);
+    NAVD_EQ(align.has_initial_position);
+    NAVD_EQ(align.initial_position_deg_deg_m);
     NAVD_EQ(filter.max_iterations), NAVD_EQ(filter.convergence_tol);
     NAVD_EQ(filter.delay_horizon_s);
     NAVD_EQ(filter.output_rate_hz), NAVD_EQ(filter.output_point_b_m);

@@ -125,6 +125,8 @@ NavdConfig non_default() {
   f.align.heading_sigma_rad = 0.05;
   f.align.position_sigma_m = 3.0;
   f.align.velocity_sigma_mps = 0.3;
+  f.align.has_initial_position = true;
+  f.align.initial_position_deg_deg_m = {52.5, 4.25, 12.0};
   f.filter.max_iterations = 5;
   f.filter.convergence_tol = 1e-7;
   f.filter.delay_horizon_s = 0.35;
@@ -150,8 +152,8 @@ TEST(ConfigLoader, ReferenceConfigListsEveryDocumentedKeyInOrder) {
   const std::vector<std::string> documented = doc_keys();
   ASSERT_GE(documented.size(), 80u);
   EXPECT_THAT(toml_keys(read_file(kReference), true), ElementsAreArray(documented));
-  // Every key but the two optional ones is set in the reference config.
-  EXPECT_EQ(toml_keys(read_file(kReference), false).size(), documented.size() - 2);
+  // Every key but the three optional ones is set in the reference config.
+  EXPECT_EQ(toml_keys(read_file(kReference), false).size(), documented.size() - 3);
 }
 
 TEST(ConfigLoader, WriterCoversEveryMemberAndEveryDocumentedKey) {
