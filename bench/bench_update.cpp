@@ -1,6 +1,7 @@
 // One measurement epoch through IteratedUpdate with 18 states: a GPS
-// position + velocity batch (max_iterations = 3, the default tolerance, so it
-// stops when converged), and a magnetometer vector update forced to exactly
+// position + velocity batch (argument: max_iterations; 3 is the default, with
+// the default tolerance, so it stops when converged; 1 and 2 show the cost of
+// each iteration), and a magnetometer vector update forced to exactly
 // 3 iterations (convergence_tol = 0). Each iteration restores the prior
 // (BM_RestorePrior times that copy alone). Target: <= 10 us each.
 #include <benchmark/benchmark.h>
@@ -47,7 +48,7 @@ void run_update(benchmark::State& state, const FilterFixture& f, const IteratedU
 
 void BM_GpsUpdate(benchmark::State& state) {
   const FilterFixture f(config_with_states(kStates));
-  const IteratedUpdate iekf(f.L, f.cfg.filter.max_iterations, f.cfg.filter.convergence_tol);
+  const IteratedUpdate iekf(f.L, static_cast<int>(state.range(0)), f.cfg.filter.convergence_tol);
   GpsPositionModel pos(f.L);
   GpsVelocityModel vel(f.L, f.imu);
   const Eigen::Matrix3d C_n_e = earth::C_n_e(52.0 * M_PI / 180.0, 4.37 * M_PI / 180.0);
@@ -92,7 +93,7 @@ void BM_RestorePrior(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_GpsUpdate);
+BENCHMARK(BM_GpsUpdate)->Arg(3)->Arg(2)->Arg(1);
 BENCHMARK(BM_MagUpdate);
 BENCHMARK(BM_RestorePrior);
 
