@@ -1,3 +1,3 @@
 navd_add_test(test_filter LABEL unit
-  SOURCES rotation_test.cpp earth_test.cpp strapdown_test.cpp jacobian_test.cpp
+  SOURCES rotation_test.cpp earth_test.cpp strapdown_test.cpp jacobian_test.cpp iekf_test.cpp
   LIBS navfilter)
