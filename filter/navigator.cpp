@@ -309,7 +309,9 @@ int Navigator::collect_constraints(const ImuSample& s, const MeasurementModel** 
     return 0;
   last_constraint_ns_ = s.t_ns;
   int k = 0;
-  if (static_.is_static(s.t_ns)) {
+  // Without GPS the IMU cannot tell rest from a smooth constant-speed run;
+  // the filter's own speed can.
+  if (static_.is_static(s.t_ns) && x_.nav.v_e_mps.norm() < c.static_max_speed_mps) {
     if (c.zupt) {
       zupt_.set(c.zupt_sigma_mps);
       models[k] = &zupt_;

@@ -49,6 +49,7 @@ class ConfigDiff {
     NAVD_EQ(constraints.nhc_min_speed_mps), NAVD_EQ(constraints.static_window_s);
     NAVD_EQ(constraints.static_accel_std_mps2), NAVD_EQ(constraints.static_gyro_std_radps);
     NAVD_EQ(constraints.static_gps_speed_mps), NAVD_EQ(constraints.static_rate_radps);
+    NAVD_EQ(constraints.static_max_speed_mps);
     NAVD_EQ(align.mode), NAVD_EQ(align.static_duration_s), NAVD_EQ(align.min_speed_mps);
     NAVD_EQ(align.roll_pitch_sigma_rad), NAVD_EQ(align.heading_sigma_rad);
     NAVD_EQ(align.position_sigma_m), NAVD_EQ(align.velocity_sigma_mps);

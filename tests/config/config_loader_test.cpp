@@ -118,6 +118,7 @@ NavdConfig non_default() {
   f.constraints.static_gyro_std_radps = 0.004;
   f.constraints.static_gps_speed_mps = 0.1;
   f.constraints.static_rate_radps = 0.02 * kDeg;
+  f.constraints.static_max_speed_mps = 0.25;
   f.align.mode = AlignMode::InMotion;
   f.align.static_duration_s = 20.0;
   f.align.min_speed_mps = 5.0;

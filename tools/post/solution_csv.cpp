@@ -76,6 +76,14 @@ void solution_row(const Solution& s, const StateLayout& L, bool covariance, std:
       for (int j = i; j < 9; ++j) row.push_back(s.P_nav_n(i, j));
 }
 
+SolutionTable::SolutionTable(const StateLayout& L, bool covariance)
+    : L_(L), covariance_(covariance), table_(solution_columns(L, covariance)) {}
+
+void SolutionTable::add(const Solution& s) {
+  solution_row(s, L_, covariance_, row_);
+  table_.add_row(row_);
+}
+
 SolutionCsvWriter::SolutionCsvWriter(const std::string& path, const StateLayout& L, bool covariance,
                                      const std::string& comment)
     : L_(L), covariance_(covariance), out_(path, io::column_specs(solution_columns(L, covariance)), comment) {}

@@ -10,6 +10,7 @@
 
 #include "filter/solution.h"
 #include "tools/io/csv_writer.h"
+#include "tools/io/nav_table.h"
 
 namespace navd::post {
 
@@ -22,6 +23,20 @@ std::vector<std::string> solution_columns(const StateLayout& L, bool covariance)
 
 /// The row of solution_columns() for one solution (degrees at this edge).
 void solution_row(const Solution& s, const StateLayout& L, bool covariance, std::vector<double>& row);
+
+/// Collects solutions as a table of solution_columns(), for evaluation in-process.
+class SolutionTable {
+ public:
+  SolutionTable(const StateLayout& L, bool covariance);
+  void add(const Solution& s);
+  const io::NavTable& table() const { return table_; }
+
+ private:
+  StateLayout L_;
+  bool covariance_;
+  io::NavTable table_;
+  std::vector<double> row_;
+};
 
 class SolutionCsvWriter {
  public:

@@ -10,35 +10,13 @@
 #include "tools/io/gps_csv.h"
 #include "tools/io/imu_csv.h"
 #include "tools/io/mag_csv.h"
+#include "tools/io/nav_csv.h"
 #include "tools/io/nav_table.h"
 
 namespace navd::sim {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-void write_truth(const std::string& path, const std::vector<NavState>& truth,
-                 const std::string& comment) {
-  io::CsvWriter out(path, io::column_specs(io::nav_columns()), comment);
-  for (const NavState& s : truth) {
-    const Geodetic g = earth::ecef_to_geodetic(s.r_e_m);
-    const Eigen::Matrix3d C_e_n = earth::C_n_e(g.lat_rad, g.lon_rad).transpose();
-    const Eigen::Vector3d v_n = C_e_n * s.v_e_mps;
-    const Eigen::Vector3d rpy = C_b_n_to_euler(C_e_n * s.q_b_e.toRotationMatrix()) * kRadToDeg;
-    const double row[] = {ns_to_s(s.t_ns),
-                          g.lat_rad * kRadToDeg,
-                          g.lon_rad * kRadToDeg,
-                          g.h_m,
-                          v_n.x(),
-                          v_n.y(),
-                          v_n.z(),
-                          rpy.x(),
-                          rpy.y(),
-                          rpy.z()};
-    out.write_row(row);
-  }
-  out.close();
-}
 
 void write_sensor_truth(const std::string& path, const std::vector<SensorTruth>& truth,
                         const std::string& comment) {
@@ -58,6 +36,21 @@ void write_sensor_truth(const std::string& path, const std::vector<SensorTruth>&
 }
 
 }  // namespace
+
+io::NavTable truth_table(const std::vector<NavState>& truth) {
+  io::NavTable t(io::nav_columns());
+  t.reserve(truth.size());
+  for (const NavState& s : truth) {
+    const Geodetic g = earth::ecef_to_geodetic(s.r_e_m);
+    const Eigen::Matrix3d C_e_n = earth::C_n_e(g.lat_rad, g.lon_rad).transpose();
+    const Eigen::Vector3d v_n = C_e_n * s.v_e_mps;
+    const Eigen::Vector3d rpy = C_b_n_to_euler(C_e_n * s.q_b_e.toRotationMatrix()) * kRadToDeg;
+    const double row[] = {ns_to_s(s.t_ns), g.lat_rad * kRadToDeg, g.lon_rad * kRadToDeg, g.h_m, v_n.x(),
+                          v_n.y(), v_n.z(), rpy.x(), rpy.y(), rpy.z()};
+    t.add_row(row);
+  }
+  return t;
+}
 
 const std::vector<std::string>& truth_sensor_columns() {
   // clang-format off
@@ -88,7 +81,7 @@ void write_simulation(const Simulation& sim, const std::string& dir) {
   io::write_imu_csv(path("imu.csv"), sim.imu, comment);
   io::write_gps_csv(path("gps.csv"), sim.gps, comment);
   io::write_mag_csv(path("mag.csv"), sim.mag, comment);
-  write_truth(path("truth.csv"), sim.truth, comment + ": true IMU-centre trajectory");
+  io::write_table_csv(path("truth.csv"), truth_table(sim.truth), comment + ": true IMU-centre trajectory");
   write_sensor_truth(path("truth_sensors.csv"), sim.sensor_truth, comment + ": true sensor errors");
 
   const std::string toml_path = path("navd.toml");

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/io/nav_table.h"
 #include "tools/sim/simulator.h"
 
 namespace navd::sim {
@@ -15,6 +16,10 @@ namespace navd::sim {
 /// misalignments (dimensionless, the order of filter/imu_error_model.h), and
 /// the true accelerometer temperatures temp_a{x,y,z}_C.
 const std::vector<std::string>& truth_sensor_columns();
+
+/// The truth as truth.csv holds it: the IMU centre's position, NED velocity
+/// and body attitude in degrees at every truth epoch.
+io::NavTable truth_table(const std::vector<NavState>& truth);
 
 /// Creates DIR (and parents) and writes all files into it; throws
 /// std::runtime_error naming the file that could not be written.

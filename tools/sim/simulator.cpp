@@ -54,15 +54,18 @@ NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& 
   f.gps.lever_arm_b_m = sc.gps.lever_arm_b_m;
   f.filter.delay_horizon_s = std::max(f.filter.delay_horizon_s, sc.gps.latency_s + 0.1);
 
+  // The simulated van stands perfectly still when it stops.
+  f.constraints.zupt_sigma_mps = 0.002;
   f.mag.mode = MagMode::Vector;
   f.mag.C_m_b = sc.mag.C_m_b;
   f.mag.soft_iron = mag.soft_iron();
   f.mag.hard_iron_nT = mag.hard_iron_nT();
   // The model error is constant, not white: fused at fuse_rate_hz as white
   // noise it would be believed sqrt(rate * T) times better over a time T.
-  // Inflating it by sqrt(rate * 10 s) gives the magnetometer no more weight
-  // over ten seconds than one reading with that error deserves.
-  const double correlated = sc.mag.model_error_nT * std::sqrt(f.mag.fuse_rate_hz * 10.0);
+  // Inflating it by sqrt(rate * 60 s) gives the magnetometer no more weight
+  // over a minute at rest (the van's start) than one reading with that error
+  // deserves.
+  const double correlated = sc.mag.model_error_nT * std::sqrt(f.mag.fuse_rate_hz * 60.0);
   f.mag.sigma_nT = level_or(std::hypot(sc.mag.noise_nT, correlated), f.mag.sigma_nT);
   f.mag_model_name = "wmm2025";
   f.decimal_year = sc.decimal_year;

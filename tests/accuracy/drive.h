@@ -1,0 +1,33 @@
+// A simulated drive through the filter and its evaluation against the truth,
+// in-process: the accuracy tests' common ground.
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "tools/post/eval.h"
+#include "tools/post/runner.h"
+#include "tools/sim/simulator.h"
+
+namespace navd::test {
+
+struct DriveInputs {
+  bool gps = true;
+  bool mag = true;
+  double until_s = std::numeric_limits<double>::infinity();
+};
+
+struct Drive {
+  post::RunResult run;
+  io::NavTable solution;
+  post::EvalResult eval;
+};
+
+/// Runs the filter configured by cfg over the simulation's samples and
+/// evaluates the solution from from_s on.
+Drive run_drive(const sim::Simulation& sim, const NavdConfig& cfg, double from_s, const DriveInputs& in = {});
+
+/// The true sensor errors closest to t_s.
+const sim::SensorTruth& sensor_truth_at(const sim::Simulation& sim, double t_s);
+
+}  // namespace navd::test
