@@ -14,9 +14,11 @@ using test::kDeg;
 
 std::vector<Geodetic> test_points() {
   std::vector<Geodetic> pts;
-  for (double lat : {-90.0, -89.999, -67.3, -45.0, -12.5, 0.0, 0.001, 23.4, 52.0116, 78.9, 89.9999, 90.0})
+  for (double lat :
+       {-90.0, -89.999, -67.3, -45.0, -12.5, 0.0, 0.001, 23.4, 52.0116, 78.9, 89.9999, 90.0})
     for (double lon : {-180.0, -135.0, -0.5, 0.0, 4.3571, 90.0, 179.999})
-      for (double h : {-1000.0, 0.0, 45.0, 8848.0, 35786e3 / 100.0, 1e6}) pts.push_back({lat * kDeg, lon * kDeg, h});
+      for (double h : {-1000.0, 0.0, 45.0, 8848.0, 35786e3 / 100.0, 1e6})
+        pts.push_back({lat * kDeg, lon * kDeg, h});
   return pts;
 }
 
@@ -61,13 +63,16 @@ TEST(Earth, CneIsOrthonormalWithColumnsNorthEastDown) {
     EXPECT_NEAR(C.determinant(), 1.0, 1e-15 * 4);
     const double h = 1e-6;
     const auto d = [&](double dlat, double dlon, double dh) {
-      const Eigen::Vector3d p = earth::geodetic_to_ecef({g.lat_rad + dlat, g.lon_rad + dlon, g.h_m + dh});
-      const Eigen::Vector3d m = earth::geodetic_to_ecef({g.lat_rad - dlat, g.lon_rad - dlon, g.h_m - dh});
+      const Eigen::Vector3d p =
+          earth::geodetic_to_ecef({g.lat_rad + dlat, g.lon_rad + dlon, g.h_m + dh});
+      const Eigen::Vector3d m =
+          earth::geodetic_to_ecef({g.lat_rad - dlat, g.lon_rad - dlon, g.h_m - dh});
       return Eigen::Vector3d((p - m).normalized());
     };
     EXPECT_LT((C.col(0) - d(h, 0, 0)).norm(), 1e-8) << g.lat_rad / kDeg << " " << g.lon_rad / kDeg;
     EXPECT_LT((C.col(1) - d(0, h, 0)).norm(), 1e-8) << g.lat_rad / kDeg << " " << g.lon_rad / kDeg;
-    EXPECT_LT((C.col(2) + d(0, 0, 1.0)).norm(), 1e-8) << g.lat_rad / kDeg << " " << g.lon_rad / kDeg;
+    EXPECT_LT((C.col(2) + d(0, 0, 1.0)).norm(), 1e-8)
+        << g.lat_rad / kDeg << " " << g.lon_rad / kDeg;
   }
 }
 

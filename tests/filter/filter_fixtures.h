@@ -35,9 +35,11 @@ inline FilterConfig test_config(const StateSelection& sel) {
   c.states = sel;
   c.imu.thermal.order = 3;
   c.imu.thermal.T_ref_C = 20.0;
+  // clang-format off
   c.imu.thermal.c << 8e-4, 2e-5, -4e-7,
                      -6e-4, 1.5e-5, 3e-7,
                      1e-3, -2.5e-5, 5e-7;
+  // clang-format on
   c.gps.lever_arm_b_m = Eigen::Vector3d(0.5, 0.0, -1.5);
   return c;
 }
@@ -47,7 +49,9 @@ inline FilterConfig test_config(const StateSelection& sel) {
 inline FilterState realistic_state(unsigned seed = 1) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
-  const auto rnd3 = [&](double s) { return Eigen::Vector3d(s * n01(rng), s * n01(rng), s * n01(rng)); };
+  const auto rnd3 = [&](double s) {
+    return Eigen::Vector3d(s * n01(rng), s * n01(rng), s * n01(rng));
+  };
   FilterState x;
   const Geodetic delft{52.0116 * kDeg, 4.3571 * kDeg, 45.0};
   x.nav.t_ns = 1'000'000'000;
@@ -123,9 +127,19 @@ inline MatrixX numeric_jacobian(const StateLayout& L, const FilterState& x,
 
 /// Name of the block that error state i belongs to, for failure messages.
 inline const char* block_name(const StateLayout& L, int i) {
-  static const char* const names[kBlockCount] = {
-      "pos", "vel", "att", "accel_bias", "gyro_bias", "accel_scale", "accel_nonorth",
-      "gyro_scale", "gyro_misalign", "accel_temp", "mag_bias", "lever_arm", "gps_time_offset"};
+  static const char* const names[kBlockCount] = {"pos",
+                                                 "vel",
+                                                 "att",
+                                                 "accel_bias",
+                                                 "gyro_bias",
+                                                 "accel_scale",
+                                                 "accel_nonorth",
+                                                 "gyro_scale",
+                                                 "gyro_misalign",
+                                                 "accel_temp",
+                                                 "mag_bias",
+                                                 "lever_arm",
+                                                 "gps_time_offset"};
   for (int b = 0; b < kBlockCount; ++b) {
     const Block bb = static_cast<Block>(b);
     if (L.has(bb) && i >= L.at(bb) && i < L.at(bb) + block_size(bb)) return names[b];

@@ -32,7 +32,8 @@ struct MagCase {
   MagCase() {
     const int n = L.n();
     StateVector d_true = StateVector::Zero(n);
-    d_true.segment<3>(L.at(Block::Att)) = 35.0 * kDeg * Eigen::Vector3d(0.6, -0.3, 0.74).normalized();
+    d_true.segment<3>(L.at(Block::Att)) =
+        35.0 * kDeg * Eigen::Vector3d(0.6, -0.3, 0.74).normalized();
     truth = boxplus(prior, d_true, L);
     const Geodetic g = earth::ecef_to_geodetic(prior.nav.r_e_m);
     B_ref_e = earth::C_n_e(g.lat_rad, g.lon_rad) * Eigen::Vector3d(18500.0, 300.0, 46000.0);
@@ -120,8 +121,10 @@ TEST(IteratedUpdate, ConvergedUpdateIsTheMapEstimateOfAStronglyNonlinearMagCase)
   const StateVector d_star = c.minimise();
   const int ia = c.L.at(Block::Att);
   const double diff_att = (d_iekf.segment<3>(ia) - d_star.segment<3>(ia)).norm();
-  std::printf("[ IEKF vs LM ] %d iterations; |d_iekf - d*| attitude %.2e rad, all %.2e; cost %.6e vs %.6e\n",
-              st.iterations, diff_att, (d_iekf - d_star).norm(), c.cost(d_iekf), c.cost(d_star));
+  std::printf(
+      "[ IEKF vs LM ] %d iterations; |d_iekf - d*| attitude %.2e rad, all %.2e; cost %.6e vs "
+      "%.6e\n",
+      st.iterations, diff_att, (d_iekf - d_star).norm(), c.cost(d_iekf), c.cost(d_star));
   EXPECT_LT(diff_att, 1e-8);
   EXPECT_LT((d_iekf - d_star).cwiseAbs().maxCoeff(), 1e-8);
   // The measurement is exact and sharp: the MAP attitude reproduces it.
@@ -171,7 +174,8 @@ TEST(IteratedUpdate, SingleIterationIsTheEkfAndMissesTheMapEstimate) {
   c.mag.evaluate(c.prior, 0, r0, H0);
   const MatrixX H = H0;
   const MatrixX Pm = c.P;
-  const MatrixX K = Pm * H.transpose() * (H * Pm * H.transpose() + MatrixX::Identity(3, 3)).inverse();
+  const MatrixX K =
+      Pm * H.transpose() * (H * Pm * H.transpose() + MatrixX::Identity(3, 3)).inverse();
   const VectorX d_ekf = K * VectorX(r0);
   EXPECT_LT((VectorX(d1) - d_ekf).norm(), 1e-6 * d_ekf.norm());
 }
@@ -190,7 +194,8 @@ TEST(IteratedUpdate, LinearModelUpdateEqualsTheKalmanFilter) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) A(i, j) = n01(rng);
   const VectorX sig = test::difference_steps(L).head(n) * 5.0;
-  const MatrixX P0 = sig.asDiagonal() * (A * A.transpose() / n + MatrixX::Identity(n, n)) * sig.asDiagonal();
+  const MatrixX P0 =
+      sig.asDiagonal() * (A * A.transpose() / n + MatrixX::Identity(n, n)) * sig.asDiagonal();
   GpsPositionModel gps(L);
   const Eigen::Matrix3d R = Eigen::Vector3d(0.04, 0.09, 0.16).asDiagonal();
   gps.set(prior.nav.r_e_m + Eigen::Vector3d(1.0, -2.0, 0.5), R, 0.0);
@@ -209,15 +214,17 @@ TEST(IteratedUpdate, LinearModelUpdateEqualsTheKalmanFilter) {
     EXPECT_LT((VectorX(d) - dx).norm(), 1e-9 * dx.norm()) << iterations << " iterations";
     // The reset has J_l(d_psi) on attitude; compare before it acts on it.
     MatrixX G = MatrixX::Identity(n, n);
-    G.block<3, 3>(L.at(Block::Att), L.at(Block::Att)) = so3_left_jacobian(d.segment<3>(L.at(Block::Att)));
+    G.block<3, 3>(L.at(Block::Att), L.at(Block::Att)) =
+        so3_left_jacobian(d.segment<3>(L.at(Block::Att)));
     const MatrixX P_exp = G * P_kf * G.transpose();
     EXPECT_LT((MatrixX(P) - P_exp).norm(), 1e-9 * P_exp.norm()) << iterations << " iterations";
   }
 }
 
 // Innovation r = chol(S) u scaled to a chosen NIS.
-Eigen::Vector3d innovation_with_nis(const MeasurementModel& m, const StateLayout& L, const FilterState& x,
-                                    const StateMatrix& P, const Eigen::Vector3d& u, double nis) {
+Eigen::Vector3d innovation_with_nis(const MeasurementModel& m, const StateLayout& L,
+                                    const FilterState& x, const StateMatrix& P,
+                                    const Eigen::Vector3d& u, double nis) {
   MeasVector r = MeasVector::Zero(3);
   JacobianMatrix H = JacobianMatrix::Zero(3, L.n());
   MeasMatrix R = MeasMatrix::Zero(3, 3);
@@ -242,7 +249,8 @@ TEST(IteratedUpdate, GateRejectsA100SigmaOutlierAndAcceptsAConsistentMeasurement
   good.evaluate(prior, 0, r0, H0);
   const Eigen::Vector3d h0 = -r0;
   good.set(h0 + innovation_with_nis(good, L, prior, P0, Eigen::Vector3d(1, 2, -1), 0.7), R, 0.02);
-  bad.set(h0 + innovation_with_nis(bad, L, prior, P0, Eigen::Vector3d(0, 1, 0), 100.0 * 100.0), R, 0.02);
+  bad.set(h0 + innovation_with_nis(bad, L, prior, P0, Eigen::Vector3d(0, 1, 0), 100.0 * 100.0), R,
+          0.02);
 
   const double gate = chi_square_quantile(0.9999, 3);
   const MeasurementModel* models[] = {&good, &bad};
@@ -257,8 +265,8 @@ TEST(IteratedUpdate, GateRejectsA100SigmaOutlierAndAcceptsAConsistentMeasurement
   EXPECT_EQ(st.outcome[1].dim, 3);
   EXPECT_NEAR(st.outcome[0].nis, 0.7, 1e-9);
   EXPECT_NEAR(st.outcome[1].nis, 1e4, 1e-6);
-  std::printf("[ gating ] NIS %.4f accepted, %.1f rejected (gate %.3f)\n", st.outcome[0].nis, st.outcome[1].nis,
-              gate);
+  std::printf("[ gating ] NIS %.4f accepted, %.1f rejected (gate %.3f)\n", st.outcome[0].nis,
+              st.outcome[1].nis, gate);
 
   // Only the good one was fused: the same as fusing it alone.
   FilterState x_alone = prior;
@@ -300,7 +308,8 @@ TEST(ChiSquare, QuantilesMatchTables) {
 
 TEST(ChiSquare, CdfInvertsQuantile) {
   for (int k : {1, 2, 3, 6, 24})
-    for (double p : {0.01, 0.5, 0.9, 0.9999}) EXPECT_NEAR(chi_square_cdf(chi_square_quantile(p, k), k), p, 1e-10);
+    for (double p : {0.01, 0.5, 0.9, 0.9999})
+      EXPECT_NEAR(chi_square_cdf(chi_square_quantile(p, k), k), p, 1e-10);
   // k = 2: the cdf is 1 - exp(-x/2).
   EXPECT_NEAR(chi_square_cdf(3.0, 2), 1.0 - std::exp(-1.5), 1e-12);
 }

@@ -103,16 +103,21 @@ void expect_transition_matches(const StateSelection& sel) {
   for (int j = 0; j < L.n(); ++j) {
     const double err = (c.Phi.col(j) - c.Phi_num.col(j)).norm();
     worst.add(j, err / c.Phi_num.col(j).norm());
-    EXPECT_LE(err, 1e-3 * c.Phi_num.col(j).norm() + 1e-9) << "column " << L.state_name(j) << "\nPhi:\n"
-                                                          << c.Phi.col(j).transpose() << "\nnumerical:\n"
-                                                          << c.Phi_num.col(j).transpose();
+    EXPECT_LE(err, 1e-3 * c.Phi_num.col(j).norm() + 1e-9)
+        << "column " << L.state_name(j) << "\nPhi:\n"
+        << c.Phi.col(j).transpose() << "\nnumerical:\n"
+        << c.Phi_num.col(j).transpose();
   }
   std::printf("[ transition n=%d ] relative column error: %s\n", L.n(), worst.str().c_str());
 }
 
-TEST(TransitionJacobian, MatchesNumericalStepWithAllStates) { expect_transition_matches(test::all_states()); }
+TEST(TransitionJacobian, MatchesNumericalStepWithAllStates) {
+  expect_transition_matches(test::all_states());
+}
 
-TEST(TransitionJacobian, MatchesNumericalStepWithDefaultStates) { expect_transition_matches(StateSelection{}); }
+TEST(TransitionJacobian, MatchesNumericalStepWithDefaultStates) {
+  expect_transition_matches(StateSelection{});
+}
 
 // The first-order terms themselves: as dt shrinks, F dt's columns must agree
 // with the exact step's change to a relative O(dt), so a wrong F entry (which
@@ -132,8 +137,8 @@ TEST(TransitionJacobian, FirstOrderTermsConvergeAsTheStepShrinks) {
     // The gravity gradient leaves out J2 (up to 6.6e-3 relative, earth_test).
     const double rel = std::string(test::block_name(L, j)) == "pos" ? 1e-2 : 4e-3;
     EXPECT_LE(err, rel * Fdt_num.norm() + 1e-12) << "column " << L.state_name(j) << "\nF dt:\n"
-                                                  << Fdt.transpose() << "\nnumerical:\n"
-                                                  << Fdt_num.transpose();
+                                                 << Fdt.transpose() << "\nnumerical:\n"
+                                                 << Fdt_num.transpose();
   }
   std::printf("[ transition dt=%g ] relative F dt column error: %s\n", dt, worst.str().c_str());
 }
@@ -147,11 +152,13 @@ StateMatrix random_covariance(const StateLayout& L, unsigned seed) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) A(i, j) = n01(rng);
   const VectorX sig = test::difference_steps(L).head(n) * 3.0;
-  const MatrixX P = sig.asDiagonal() * (A * A.transpose() / n + MatrixX::Identity(n, n)) * sig.asDiagonal();
+  const MatrixX P =
+      sig.asDiagonal() * (A * A.transpose() / n + MatrixX::Identity(n, n)) * sig.asDiagonal();
   return P;
 }
 
-void expect_propagate_is_dense_product(const StateSelection& sel, BiasProcess process, int expected_n) {
+void expect_propagate_is_dense_product(const StateSelection& sel, BiasProcess process,
+                                       int expected_n) {
   FilterConfig cfg = test::test_config(sel);
   cfg.imu.bias_process = process;
   cfg.imu.param_process = 1e-6;
@@ -194,11 +201,13 @@ TEST(CovariancePropagation, BlockwiseEqualsDenseProductWith15States) {
   expect_propagate_is_dense_product(StateSelection{}, BiasProcess::RandomWalk, 15);
 }
 TEST(CovariancePropagation, BlockwiseEqualsDenseProductWith18States) {
-  expect_propagate_is_dense_product(with({&StateSelection::accel_temp}), BiasProcess::GaussMarkov, 18);
+  expect_propagate_is_dense_product(with({&StateSelection::accel_temp}), BiasProcess::GaussMarkov,
+                                    18);
 }
 TEST(CovariancePropagation, BlockwiseEqualsDenseProductWith21States) {
-  expect_propagate_is_dense_product(with({&StateSelection::accel_scale, &StateSelection::gyro_scale}),
-                                    BiasProcess::RandomWalk, 21);
+  expect_propagate_is_dense_product(
+      with({&StateSelection::accel_scale, &StateSelection::gyro_scale}), BiasProcess::RandomWalk,
+      21);
 }
 TEST(CovariancePropagation, BlockwiseEqualsDenseProductWith40States) {
   expect_propagate_is_dense_product(test::all_states(), BiasProcess::GaussMarkov, 40);
@@ -255,8 +264,8 @@ void expect_model_jacobian(const MeasurementModel& m, const StateLayout& L, cons
   EXPECT_EQ(r.head(row).norm(), 0.0);
   EXPECT_EQ(H.topRows(row).norm(), 0.0);
   EXPECT_LT((r.segment(row, d) - residual(m, L, x)).norm(), 1e-12 * (1.0 + r.norm()));
-  const MatrixX Hn =
-      -test::numeric_jacobian(L, x, [&](const FilterState& xt) { return residual(m, L, xt); }, step_scale);
+  const MatrixX Hn = -test::numeric_jacobian(
+      L, x, [&](const FilterState& xt) { return residual(m, L, xt); }, step_scale);
   const MatrixX Ha = H.bottomRows(d);
   BlockWorst worst(L);
   for (int i = 0; i < d; ++i) {
@@ -264,8 +273,9 @@ void expect_model_jacobian(const MeasurementModel& m, const StateLayout& L, cons
     for (int j = 0; j < L.n(); ++j) {
       const double err = std::fabs(Ha(i, j) - Hn(i, j));
       worst.add(j, err / scale);
-      EXPECT_LE(err, rel_tol * scale) << meas_type_name(m.type()) << " row " << i << " state "
-                                      << L.state_name(j) << ": H " << Ha(i, j) << " numerical " << Hn(i, j);
+      EXPECT_LE(err, rel_tol * scale)
+          << meas_type_name(m.type()) << " row " << i << " state " << L.state_name(j) << ": H "
+          << Ha(i, j) << " numerical " << Hn(i, j);
     }
   }
   std::printf("[ %s ] relative H error: %s\n", meas_type_name(m.type()), worst.str().c_str());
@@ -274,7 +284,8 @@ void expect_model_jacobian(const MeasurementModel& m, const StateLayout& L, cons
 TEST(MeasurementJacobian, GpsPositionWithLeverArmAndTimeOffset) {
   ModelFixture f;
   GpsPositionModel m(f.L);
-  m.set(f.x.nav.r_e_m + Eigen::Vector3d(0.3, -0.2, 0.5), 0.0004 * Eigen::Matrix3d::Identity(), 0.035);
+  m.set(f.x.nav.r_e_m + Eigen::Vector3d(0.3, -0.2, 0.5), 0.0004 * Eigen::Matrix3d::Identity(),
+        0.035);
   // h is an ECEF position (~6e6 m, rounding ~1e-9 m): larger steps, 1e-6.
   expect_model_jacobian(m, f.L, f.x, 1e-6, 300.0);
 }
@@ -285,8 +296,8 @@ TEST(MeasurementJacobian, GpsVelocityWithLeverArmTimeOffsetAndGyroErrors) {
   ImuSample raw;
   raw.w_ib_b_radps = Eigen::Vector3d(0.05, -0.08, 0.35);
   raw.f_b_mps2 = Eigen::Vector3d(-2.5, 0.9, -9.7);
-  m.set(f.x.nav.v_e_mps + Eigen::Vector3d(0.1, 0.05, -0.02), 0.0004 * Eigen::Matrix3d::Identity(), 0.035, raw,
-        Eigen::Vector3d(1.0, -2.0, 0.5));
+  m.set(f.x.nav.v_e_mps + Eigen::Vector3d(0.1, 0.05, -0.02), 0.0004 * Eigen::Matrix3d::Identity(),
+        0.035, raw, Eigen::Vector3d(1.0, -2.0, 0.5));
   expect_model_jacobian(m, f.L, f.x, 1e-7);
 }
 
@@ -295,7 +306,8 @@ TEST(MeasurementJacobian, MagVectorWithBias) {
   MagVectorModel m(f.L);
   const Geodetic g = earth::ecef_to_geodetic(f.x.nav.r_e_m);
   const Eigen::Vector3d B_n(18500.0, 300.0, 46000.0);
-  m.set(Eigen::Vector3d(20000.0, -5000.0, 40000.0), earth::C_n_e(g.lat_rad, g.lon_rad) * B_n, 200.0);
+  m.set(Eigen::Vector3d(20000.0, -5000.0, 40000.0), earth::C_n_e(g.lat_rad, g.lon_rad) * B_n,
+        200.0);
   expect_model_jacobian(m, f.L, f.x, 1e-7);
 }
 
@@ -305,7 +317,8 @@ TEST(MeasurementJacobian, MagVectorWithBias) {
 TEST(MeasurementJacobian, MagHeadingWithBias) {
   ModelFixture f;
   MagHeadingModel m(f.L);
-  m.set(Eigen::Vector3d(20000.0, -5000.0, 40000.0), Eigen::Vector3d(18500.0, 300.0, 46000.0), 1.0 * kDeg);
+  m.set(Eigen::Vector3d(20000.0, -5000.0, 40000.0), Eigen::Vector3d(18500.0, 300.0, 46000.0),
+        1.0 * kDeg);
   expect_model_jacobian(m, f.L, f.x, 1e-6);
 }
 
@@ -349,11 +362,13 @@ TEST(MeasurementJacobian, AllModelsWithDefaultStates) {
   raw.w_ib_b_radps = Eigen::Vector3d(0.05, -0.08, 0.35);
   gv.set(f.x.nav.v_e_mps, Eigen::Matrix3d::Identity(), 0.02, raw, Eigen::Vector3d(1.0, -2.0, 0.5));
   MagVectorModel mv(f.L);
-  mv.set(Eigen::Vector3d(20000.0, -5000.0, 40000.0), Eigen::Vector3d(-3000.0, 2000.0, 48000.0), 200.0);
+  mv.set(Eigen::Vector3d(20000.0, -5000.0, 40000.0), Eigen::Vector3d(-3000.0, 2000.0, 48000.0),
+         200.0);
   ZaruModel za(f.L, imu);
   za.set(Eigen::Vector3d(1e-4, -3e-5, 6e-5), 1e-4);
   NhcModel nh(f.L, Eigen::Matrix3d::Identity());
-  for (const MeasurementModel* m : std::initializer_list<const MeasurementModel*>{&gv, &mv, &za, &nh})
+  for (const MeasurementModel* m :
+       std::initializer_list<const MeasurementModel*>{&gv, &mv, &za, &nh})
     expect_model_jacobian(*m, f.L, f.x, 1e-7);
 }
 
@@ -374,7 +389,8 @@ TEST(ImuCorrection, InvertsEquationOneIncludingTheThermalBias) {
   const double dt = 0.005;
   ImuSample inc = s;
   inc.increments = true;
-  inc.f_b_mps2 = dt * (f.x.imu.b_a_mps2 + th.bias(f.x.temp_a_C) + accel_matrix(f.x.imu.s_a, f.x.imu.n_a) * f_true);
+  inc.f_b_mps2 = dt * (f.x.imu.b_a_mps2 + th.bias(f.x.temp_a_C) +
+                       accel_matrix(f.x.imu.s_a, f.x.imu.n_a) * f_true);
   inc.w_ib_b_radps = dt * (f.x.imu.b_g_radps + gyro_matrix(f.x.imu.s_g, f.x.imu.a_g) * w_true);
   f.imu.correct(f.x, inc, dt, w, fc);
   EXPECT_LT((fc - f_true * dt).norm(), 1e-15);
@@ -423,11 +439,13 @@ void expect_corrector_jacobians(const ModelFixture& f) {
     EXPECT_LE(ea, 1e-7 * Ja_num.col(j).norm() + 1e-12) << "accel, state " << f.L.state_name(j);
     EXPECT_LE(eg, 1e-7 * Jg_num.col(j).norm() + 1e-14) << "gyro, state " << f.L.state_name(j);
   }
-  std::printf("[ accel_jacobian n=%d ] %s\n[ gyro_jacobian n=%d ] %s\n", f.L.n(), wa.str().c_str(), f.L.n(),
-              wg.str().c_str());
+  std::printf("[ accel_jacobian n=%d ] %s\n[ gyro_jacobian n=%d ] %s\n", f.L.n(), wa.str().c_str(),
+              f.L.n(), wg.str().c_str());
 }
 
-TEST(ImuCorrection, JacobiansMatchNumericalDerivativesWithAllStates) { expect_corrector_jacobians(ModelFixture{}); }
+TEST(ImuCorrection, JacobiansMatchNumericalDerivativesWithAllStates) {
+  expect_corrector_jacobians(ModelFixture{});
+}
 
 TEST(ImuCorrection, JacobiansMatchNumericalDerivativesWithDefaultStates) {
   expect_corrector_jacobians(ModelFixture(StateSelection{}));
@@ -447,7 +465,8 @@ TEST(ErrorState, BoxminusInvertsBoxplus) {
   EXPECT_LT((back - d).cwiseAbs().maxCoeff(), 1e-9);
   // Attitude is a left perturbation in ECEF.
   const FilterState y = boxplus(x, d, L);
-  const Eigen::Matrix3d expected = rot_exp(d.segment<3>(L.at(Block::Att))) * x.nav.q_b_e.toRotationMatrix();
+  const Eigen::Matrix3d expected =
+      rot_exp(d.segment<3>(L.at(Block::Att))) * x.nav.q_b_e.toRotationMatrix();
   EXPECT_LT((y.nav.q_b_e.toRotationMatrix() - expected).norm(), 1e-14);
 }
 
@@ -477,7 +496,8 @@ TEST(ErrorState, ResetJacobianIsLeftJacobianOnAttitude) {
   const double err = (G - expected).cwiseAbs().maxCoeff();
   std::printf("[ reset ] max |G_numerical - G| = %.2e\n", err);
   EXPECT_LT(err, 1e-8);
-  EXPECT_GT((expected.block<3, 3>(ia, ia) - Eigen::Matrix3d::Identity()).norm(), 0.1);  // not trivially I
+  EXPECT_GT((expected.block<3, 3>(ia, ia) - Eigen::Matrix3d::Identity()).norm(),
+            0.1);  // not trivially I
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ using test::kDeg;
 // Feeds a simulation to the navigator in arrival order (GPS at its receive
 // time) and calls after(k) after IMU sample k.
 void replay(Navigator& nav, const sim::Simulation& s, std::size_t first, std::size_t last,
-            std::size_t& gps_next, std::size_t& mag_next, const std::function<void(std::size_t)>& after) {
+            std::size_t& gps_next, std::size_t& mag_next,
+            const std::function<void(std::size_t)>& after) {
   for (std::size_t k = first; k < last && k < s.imu.size(); ++k) {
     const std::int64_t t = s.imu[k].t_ns;
     while (gps_next < s.gps.size() && s.gps[gps_next].t_rx_ns <= t) nav.push_gps(s.gps[gps_next++]);
@@ -62,18 +63,21 @@ TEST(Navigator, NoHeapAllocationPerSampleAfterAlignment) {
   replay(nav, s, index_at(s, 50.0), index_at(s, 140.0), g, m, step);
   const long allocations = test::stop_counting_allocations();
   const NavCounters& after = nav.counters();
-  std::printf("[ allocations ] %ld over %lld IMU, %lld GPS, %lld mag samples (%lld updates)\n", allocations,
-              static_cast<long long>(after.imu_samples - before.imu_samples),
+  std::printf("[ allocations ] %ld over %lld IMU, %lld GPS, %lld mag samples (%lld updates)\n",
+              allocations, static_cast<long long>(after.imu_samples - before.imu_samples),
               static_cast<long long>(after.gps_received - before.gps_received),
               static_cast<long long>(after.mag_received - before.mag_received),
               static_cast<long long>(after.updates - before.updates));
   EXPECT_EQ(allocations, 0);
   // The window did exercise every kind of update.
-  EXPECT_GT(after.fused[static_cast<int>(MeasType::GpsPos)], before.fused[static_cast<int>(MeasType::GpsPos)]);
+  EXPECT_GT(after.fused[static_cast<int>(MeasType::GpsPos)],
+            before.fused[static_cast<int>(MeasType::GpsPos)]);
   EXPECT_GT(after.fused[static_cast<int>(MeasType::MagVector)],
             before.fused[static_cast<int>(MeasType::MagVector)]);
-  EXPECT_GT(after.fused[static_cast<int>(MeasType::Zupt)], before.fused[static_cast<int>(MeasType::Zupt)]);
-  EXPECT_GT(after.fused[static_cast<int>(MeasType::Nhc)], before.fused[static_cast<int>(MeasType::Nhc)]);
+  EXPECT_GT(after.fused[static_cast<int>(MeasType::Zupt)],
+            before.fused[static_cast<int>(MeasType::Zupt)]);
+  EXPECT_GT(after.fused[static_cast<int>(MeasType::Nhc)],
+            before.fused[static_cast<int>(MeasType::Nhc)]);
   EXPECT_GT(drained, 0);
 }
 
@@ -135,12 +139,15 @@ TEST(Navigator, ErrorFreeVanIsWithinMillimetresAndMillidegreesAfter120s) {
   const double dr = (sol.r_e_m - truth.r_e_m).norm();
   const Eigen::Matrix3d C_e_n =
       earth::C_n_e(sol.position.lat_rad, sol.position.lon_rad).transpose();
-  const Eigen::Matrix3d C_true_n = C_e_n * truth.q_b_e.toRotationMatrix() * cfg.imu.C_b_v.transpose();
+  const Eigen::Matrix3d C_true_n =
+      C_e_n * truth.q_b_e.toRotationMatrix() * cfg.imu.C_b_v.transpose();
   const Eigen::Matrix3d C_sol_n = euler_to_C_b_n(sol.rpy_rad.x(), sol.rpy_rad.y(), sol.rpy_rad.z());
   const double datt = test::angle_between(C_true_n, C_sol_n);
   const double dv = (sol.v_n_mps - C_e_n * truth.v_e_mps).norm();
-  std::printf("[ error-free van at 120 s ] position %.2e m, velocity %.2e m/s, attitude %.2e deg; speed %.1f m/s\n",
-              dr, dv, datt / kDeg, truth.v_e_mps.norm());
+  std::printf(
+      "[ error-free van at 120 s ] position %.2e m, velocity %.2e m/s, attitude %.2e deg; speed "
+      "%.1f m/s\n",
+      dr, dv, datt / kDeg, truth.v_e_mps.norm());
   EXPECT_GT(truth.v_e_mps.norm(), 3.0);  // moving, not parked
   EXPECT_LT(dr, 2e-3);
   EXPECT_LT(datt, 0.002 * kDeg);

@@ -14,12 +14,12 @@ namespace {
 using test::angle_between;
 using test::kDeg;
 
-
 std::vector<Eigen::Vector3d> random_axes(int count, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01;
   std::vector<Eigen::Vector3d> axes;
-  for (int i = 0; i < count; ++i) axes.push_back(Eigen::Vector3d(n01(rng), n01(rng), n01(rng)).normalized());
+  for (int i = 0; i < count; ++i)
+    axes.push_back(Eigen::Vector3d(n01(rng), n01(rng), n01(rng)).normalized());
   return axes;
 }
 
@@ -122,7 +122,8 @@ TEST(Rotation, So3LeftJacobianMatchesNumericalDerivativeOfExp) {
       const double h = 1e-6;
       for (int j = 0; j < 3; ++j) {
         const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(j);
-        Jn.col(j) = (rot_log(rot_exp(phi + e) * C.transpose()) - rot_log(rot_exp(phi - e) * C.transpose())) /
+        Jn.col(j) = (rot_log(rot_exp(phi + e) * C.transpose()) -
+                     rot_log(rot_exp(phi - e) * C.transpose())) /
                     (2.0 * h);
       }
       const double err = (so3_left_jacobian(phi) - Jn).cwiseAbs().maxCoeff();

@@ -39,13 +39,15 @@ TEST(Strapdown, AtRestForOneHourStaysPut) {
     strapdown_step(s, increment_from_rates(w, f, w, f, kDt));
     if (k % 2000 == 0) {
       max_dr = std::max(max_dr, (s.r_e_m - s0.r_e_m).norm());
-      max_att = std::max(max_att, angle_between(s0.q_b_e.toRotationMatrix(), s.q_b_e.toRotationMatrix()));
+      max_att =
+          std::max(max_att, angle_between(s0.q_b_e.toRotationMatrix(), s.q_b_e.toRotationMatrix()));
     }
   }
   max_dr = std::max(max_dr, (s.r_e_m - s0.r_e_m).norm());
-  max_att = std::max(max_att, angle_between(s0.q_b_e.toRotationMatrix(), s.q_b_e.toRotationMatrix()));
-  std::printf("[ rest 1 h ] position drift %.2e m, velocity %.2e m/s, attitude drift %.2e rad\n", max_dr,
-              s.v_e_mps.norm(), max_att);
+  max_att =
+      std::max(max_att, angle_between(s0.q_b_e.toRotationMatrix(), s.q_b_e.toRotationMatrix()));
+  std::printf("[ rest 1 h ] position drift %.2e m, velocity %.2e m/s, attitude drift %.2e rad\n",
+              max_dr, s.v_e_mps.norm(), max_att);
   // What remains is rounding: ~1e-16 rad per quaternion product accumulates
   // to ~1e-10 rad of tilt, and position increments below the ECEF ulp
   // (~1e-9 m) are lost; measured 2.5 mm, 4.3e-6 m/s, < 1e-9 rad.
@@ -64,7 +66,9 @@ TEST(Strapdown, ConstantRateTurntableFollowsTheAnalyticAttitude) {
   const Eigen::Vector3d w_eb_b = 10.0 * kDeg * Eigen::Vector3d(0.3, -0.5, 1.0).normalized();
   const Eigen::Vector3d g = earth::gravity_e(s.r_e_m);
   const auto C_at = [&](double t) { return Eigen::Matrix3d(C0 * rot_exp(w_eb_b * t)); };
-  const auto w_at = [&](double t) { return Eigen::Vector3d(w_eb_b + C_at(t).transpose() * earth::omega_ie_e()); };
+  const auto w_at = [&](double t) {
+    return Eigen::Vector3d(w_eb_b + C_at(t).transpose() * earth::omega_ie_e());
+  };
   const auto f_at = [&](double t) { return Eigen::Vector3d(-C_at(t).transpose() * g); };
   const Eigen::Vector3d r0 = s.r_e_m;
   double max_att = 0.0;
@@ -81,8 +85,9 @@ TEST(Strapdown, ConstantRateTurntableFollowsTheAnalyticAttitude) {
   const double a = w_e.cross(w_e.cross(-g)).norm() / 12.0 * kDt * kDt;
   const double predicted = 0.5 * a * 60.0 * 60.0;
   const double drift = (s.r_e_m - r0).norm();
-  std::printf("[ turntable 60 s ] attitude error %.2e rad, position drift %.2e m (predicted %.2e m)\n", max_att,
-              drift, predicted);
+  std::printf(
+      "[ turntable 60 s ] attitude error %.2e rad, position drift %.2e m (predicted %.2e m)\n",
+      max_att, drift, predicted);
   EXPECT_LT(max_att, 1e-9);
   EXPECT_LT(drift, 1.2 * predicted);
 }
@@ -98,7 +103,8 @@ struct Coning {
 
   Eigen::Matrix3d C_b_i(double t) const {
     const double c = std::cos(beta / 2), s = std::sin(beta / 2);
-    return C0 * Eigen::Quaterniond(c, s * std::cos(W * t), s * std::sin(W * t), 0.0).toRotationMatrix();
+    return C0 *
+           Eigen::Quaterniond(c, s * std::cos(W * t), s * std::sin(W * t), 0.0).toRotationMatrix();
   }
   // The ECEF frame turns at w_ie relative to inertial space.
   Eigen::Matrix3d C_b_e(double t) const { return rot_exp(-earth::omega_ie_e() * t) * C_b_i(t); }
@@ -144,8 +150,8 @@ TEST(Strapdown, ConingCompensationReducesAttitudeErrorOfClassicConing) {
   const Eigen::Matrix3d truth = c.C_b_e(steps * kDt);
   const double err_comp = angle_between(truth, comp.q_b_e.toRotationMatrix());
   const double err_plain = angle_between(truth, plain.q_b_e.toRotationMatrix());
-  std::printf("[ coning 60 s ] attitude error %.2e rad compensated, %.2e rad uncompensated\n", err_comp,
-              err_plain);
+  std::printf("[ coning 60 s ] attitude error %.2e rad compensated, %.2e rad uncompensated\n",
+              err_comp, err_plain);
   EXPECT_LT(err_comp, err_plain / 100.0);
   EXPECT_LT(err_comp, 1e-7);
 }
@@ -161,7 +167,8 @@ TEST(Strapdown, RateIncrementsCarryTheConingTermOfLinearRates) {
     const double t = (i + 0.5) / sub;
     C = C * rot_exp((w0 + t * (w1 - w0)) * dt / sub);
   }
-  const ImuIncrement inc = increment_from_rates(w0, Eigen::Vector3d::Zero(), w1, Eigen::Vector3d::Zero(), dt);
+  const ImuIncrement inc =
+      increment_from_rates(w0, Eigen::Vector3d::Zero(), w1, Eigen::Vector3d::Zero(), dt);
   const double err = rot_log(rot_exp(inc.dphi_b_rad).transpose() * C).norm();
   const double err_no_coning = rot_log(rot_exp(0.5 * (w0 + w1) * dt).transpose() * C).norm();
   EXPECT_LT(err, err_no_coning / 50.0);
@@ -175,7 +182,8 @@ TEST(Strapdown, QuaternionStaysNormalisedOverAMillionTumblingSteps) {
   Eigen::Vector3d w_prev(1.5, 0.5, 0.2), f_prev = Eigen::Vector3d::Zero();
   for (int k = 1; k <= 1'000'000; ++k) {
     const double t = k * kDt;
-    const Eigen::Vector3d w(1.5 * std::cos(0.7 * t), -2.0 * std::cos(0.3 * t) + 2.5, 3.0 * std::sin(1.1 * t + 0.2));
+    const Eigen::Vector3d w(1.5 * std::cos(0.7 * t), -2.0 * std::cos(0.3 * t) + 2.5,
+                            3.0 * std::sin(1.1 * t + 0.2));
     // Hold the body roughly at rest so that it stays near the surface.
     const Eigen::Vector3d f = -(s.q_b_e.conjugate() * earth::gravity_e(s.r_e_m));
     strapdown_step(s, increment_from_rates(w_prev, f_prev, w, f, kDt));
