@@ -127,19 +127,11 @@ inline MatrixX numeric_jacobian(const StateLayout& L, const FilterState& x,
 
 /// Name of the block that error state i belongs to, for failure messages.
 inline const char* block_name(const StateLayout& L, int i) {
-  static const char* const names[kBlockCount] = {"pos",
-                                                 "vel",
-                                                 "att",
-                                                 "accel_bias",
-                                                 "gyro_bias",
-                                                 "accel_scale",
-                                                 "accel_nonorth",
-                                                 "gyro_scale",
-                                                 "gyro_misalign",
-                                                 "accel_temp",
-                                                 "mag_bias",
-                                                 "lever_arm",
-                                                 "gps_time_offset"};
+  // clang-format off
+  static const char* const names[kBlockCount] = {
+      "pos", "vel", "att", "accel_bias", "gyro_bias", "accel_scale", "accel_nonorth",
+      "gyro_scale", "gyro_misalign", "accel_temp", "mag_bias", "lever_arm", "gps_time_offset"};
+  // clang-format on
   for (int b = 0; b < kBlockCount; ++b) {
     const Block bb = static_cast<Block>(b);
     if (L.has(bb) && i >= L.at(bb) && i < L.at(bb) + block_size(bb)) return names[b];
