@@ -181,7 +181,7 @@ void visit_schema(V& v, Config& c) {
   v.number("static_gps_speed_mps", con.static_gps_speed_mps, kSI, Range::Positive,
            "and the GPS speed, less 3 sigma of its noise, is below");
   v.number("static_max_speed_mps", con.static_max_speed_mps, kSI, Range::Positive,
-           "and the filter's own speed estimate is below");
+           "and the filter's own speed, less 3 sigma, is below");
 
   auto& al = c.filter.align;
   v.section("alignment", "initial alignment");

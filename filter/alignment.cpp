@@ -1,6 +1,7 @@
 #include "filter/alignment.h"
 
 #include "filter/earth.h"
+#include "filter/fuse_mag.h"
 #include "filter/magnetic_field.h"
 #include "filter/rotation.h"
 
@@ -94,11 +95,9 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
     const Eigen::Vector3d f = sum_f_ / n_f_;
     const double roll = std::atan2(-f.y(), -f.z());
     const double pitch = std::atan2(f.x(), std::hypot(f.y(), f.z()));
-    const Eigen::Matrix3d C_level = euler_to_C_b_n(roll, pitch, 0.0);
-    const Eigen::Vector3d u = C_level * (sum_B_ / n_B_);
-    const Eigen::Vector3d B_ref_n = mag_ref_->field_n_nT(g, cfg_.decimal_year);
-    const double yaw = std::atan2(B_ref_n.y(), B_ref_n.x()) - std::atan2(u.y(), u.x());
-    C_b_n = euler_to_C_b_n(roll, pitch, wrap_pi(yaw));
+    const double yaw =
+        magnetic_heading_rad(sum_B_ / n_B_, roll, pitch, mag_ref_->field_n_nT(g, cfg_.decimal_year));
+    C_b_n = euler_to_C_b_n(roll, pitch, yaw);
     method_ = "static";
   } else if (want_motion && motion_ready) {
     // Body x along the track; roll unobservable from velocity, so level with

@@ -45,8 +45,9 @@ Eigen::Matrix3d C_n_e(double lat_rad, double lon_rad);
 Eigen::Vector3d gravity_e(const Eigen::Vector3d& r_e_m);
 
 /// d(g_e)/d(r_e): gradient of gravity_e (1/s^2), point-mass gravitation plus
-/// the exact centrifugal term. Its error (the J2 part, ~1e-3 relative) is far
-/// below what matters for covariance propagation.
+/// the exact centrifugal term. Its error (the J2 part: 3e-3 relative at the
+/// equator, 7e-3 at the poles) is far below what matters for covariance
+/// propagation.
 Eigen::Matrix3d gravity_gradient_e(const Eigen::Vector3d& r_e_m);
 
 }  // namespace earth

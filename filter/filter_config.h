@@ -97,7 +97,7 @@ struct ConstraintConfig {
   double static_gyro_std_radps = 0.2 * M_PI / 180.0;
   double static_rate_radps = 0.05 * M_PI / 180.0;
   double static_gps_speed_mps = 0.05;
-  double static_max_speed_mps = 0.5;  // the filter's own speed estimate must be below
+  double static_max_speed_mps = 0.02;  // the filter's speed, less 3 sigma, must be below
 };
 
 struct AlignConfig {

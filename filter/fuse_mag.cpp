@@ -25,6 +25,14 @@ void MagHeadingModel::evaluate(const FilterState& x, int row, MeasVector& r, Jac
   if (L_.has(Block::MagBias)) H.block<1, 3>(row, L_.at(Block::MagBias)) = -dadu * C_b_n;
 }
 
+Eigen::Matrix3d mag_calibration_matrix(const MagConfig& cfg) { return cfg.C_m_b * cfg.soft_iron.inverse(); }
+
+double magnetic_heading_rad(const Eigen::Vector3d& B_b_nT, double roll_rad, double pitch_rad,
+                            const Eigen::Vector3d& B_ref_n_nT) {
+  const Eigen::Vector3d u = euler_to_C_b_n(roll_rad, pitch_rad, 0.0) * B_b_nT;
+  return wrap_pi(std::atan2(B_ref_n_nT.y(), B_ref_n_nT.x()) - std::atan2(u.y(), u.x()));
+}
+
 MagGate mag_gate(const Eigen::Vector3d& B_b_nT, const Eigen::Matrix3d& C_b_n, const Eigen::Vector3d& B_ref_n_nT,
                  double magnitude_gate_nT, double dip_gate_rad) {
   if (std::fabs(B_b_nT.norm() - B_ref_n_nT.norm()) > magnitude_gate_nT) return MagGate::Magnitude;

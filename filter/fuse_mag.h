@@ -7,6 +7,7 @@
 // it reaches the chi-square gate, are in mag_gate().
 #pragma once
 
+#include "filter/filter_config.h"
 #include "filter/measurement.h"
 
 namespace navd {
@@ -52,6 +53,16 @@ class MagHeadingModel final : public MeasurementModel {
   double ref_angle_ = 0.0;
   double var_ = 1.0;
 };
+
+/// The off-line calibration as one map: B_b = A (B_m - hard_iron), with
+/// A = C_m_b soft_iron^-1 (B_m = soft_iron B_true_m + hard_iron).
+Eigen::Matrix3d mag_calibration_matrix(const MagConfig& cfg);
+
+/// Heading (rad, true north) of a field measured in body axes at the given
+/// roll and pitch: the compass, levelled, with the reference field's
+/// declination. Groves, 2nd ed., eq. 6.6.
+double magnetic_heading_rad(const Eigen::Vector3d& B_b_nT, double roll_rad, double pitch_rad,
+                            const Eigen::Vector3d& B_ref_n_nT);
 
 /// Why a magnetometer sample was refused before fusion.
 enum class MagGate { Pass, Magnitude, Dip };

@@ -73,7 +73,7 @@ Navigator::Navigator(const FilterConfig& cfg, const MagneticReference* mag_ref)
       aligner_(cfg, L_, mag_ref),
       horizon_ns_(s_to_ns(cfg.filter.delay_horizon_s)),
       half_period_ns_(s_to_ns(0.5 / cfg.imu.rate_hz)),
-      mag_cal_(cfg.mag.C_m_b * cfg.mag.soft_iron.inverse()),
+      mag_cal_(mag_calibration_matrix(cfg.mag)),
       gps_pos_(L_),
       gps_vel_(L_, imu_),
       mag_vec_(L_),
@@ -87,6 +87,9 @@ Navigator::Navigator(const FilterConfig& cfg, const MagneticReference* mag_ref)
       gate_mag_vec_(chi_square_quantile(cfg.mag.gate_probability, 3)),
       gate_mag_head_(chi_square_quantile(cfg.mag.gate_probability, 1)),
       gate_nhc_(chi_square_quantile(cfg.gps.gate_probability, 2)),
+      // A vehicle just starting or ending a stop passes for static for a
+      // moment; the gate keeps those samples out.
+      gate_zupt_(chi_square_quantile(cfg.gps.gate_probability, 3)),
       imu_buf_(imu_capacity(cfg)),
       gps_buf_(64),
       mag_buf_(256),
@@ -309,13 +312,15 @@ int Navigator::collect_constraints(const ImuSample& s, const MeasurementModel** 
     return 0;
   last_constraint_ns_ = s.t_ns;
   int k = 0;
-  // Without GPS the IMU cannot tell rest from a smooth constant-speed run;
-  // the filter's own speed can.
-  if (static_.is_static(s.t_ns) && x_.nav.v_e_mps.norm() < c.static_max_speed_mps) {
+  // Without GPS the IMU cannot tell rest from a smooth constant-speed run,
+  // nor, for a moment, from a smooth start; the filter's own speed, which
+  // integrates the start's acceleration at once, can, within its uncertainty.
+  const double sigma_v = std::sqrt(P_.block<3, 3>(L_.at(Block::Vel), L_.at(Block::Vel)).trace() / 3.0);
+  if (static_.is_static(s.t_ns) && x_.nav.v_e_mps.norm() < c.static_max_speed_mps + 3.0 * sigma_v) {
     if (c.zupt) {
       zupt_.set(c.zupt_sigma_mps);
       models[k] = &zupt_;
-      gates[k++] = 0.0;
+      gates[k++] = gate_zupt_;
     }
     if (c.zaru) {
       // The window mean still carries the angle random walk of its samples.
@@ -323,7 +328,7 @@ int Navigator::collect_constraints(const ImuSample& s, const MeasurementModel** 
       const double sigma = std::sqrt(c.zaru_sigma_radps * c.zaru_sigma_radps + arw * arw / c.static_window_s);
       zaru_.set(static_.mean_w(), sigma);
       models[k] = &zaru_;
-      gates[k++] = 0.0;
+      gates[k++] = gate_zupt_;
     }
   } else if (c.nhc && x_.nav.v_e_mps.norm() > c.nhc_min_speed_mps) {
     nhc_.set(c.nhc_sigma_mps);
@@ -466,9 +471,19 @@ bool Navigator::solution(Solution& out) const {
   const Eigen::Matrix3d C_v_n = C_e_n * C_b_e * cfg_.imu.C_b_v.transpose();
   out.rpy_rad = C_b_n_to_euler(C_v_n);
 
+  // The covariance is the delayed estimate's; carry it over the horizon to
+  // the output time, as one step of the error dynamics (the sensor-error
+  // couplings included: a tilt error and the accelerometer bias that hides
+  // it cancel), so that the uncertainty matches the solution it goes with.
+  const double dt = ns_to_s(out_.t_ns - x_.nav.t_ns);
+  StateMatrix Phi;
+  prop_.transition(Phi, x_, f, w, dt, imu_);
+  const auto Phi9 = Phi.topRows<9>();
+  Eigen::Matrix<double, 9, 9> P = Phi9 * P_ * Phi9.transpose();
+  P.diagonal() += prop_.process_noise(dt).head<9>();
   Eigen::Matrix<double, 9, 9> T = Eigen::Matrix<double, 9, 9>::Zero();
   for (int b = 0; b < 3; ++b) T.block<3, 3>(3 * b, 3 * b) = C_e_n;
-  out.P_nav_n = T * P_.topLeftCorner<9, 9>() * T.transpose();
+  out.P_nav_n = T * P * T.transpose();
   out.sigma_r_n_m = out.P_nav_n.diagonal().segment<3>(0).cwiseSqrt();
   out.sigma_v_n_mps = out.P_nav_n.diagonal().segment<3>(3).cwiseSqrt();
   // Euler-angle errors from the rotation-vector error in NED: psi_n = M d(rpy).

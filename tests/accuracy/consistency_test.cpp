@@ -23,7 +23,7 @@ TEST(Consistency, AveragedNeesInsideTheChiSquareBandAndBiasesWithinThreeSigma) {
   // Sum of the NEES over the seeds, per epoch (ns) and kind.
   std::map<std::int64_t, Eigen::Vector3d> nees_sum;
   std::map<std::int64_t, int> seeds_at;
-  int bias_checks = 0, bias_outside = 0;
+  int bias_checks = 0, bias_outside = 0, bias_far = 0;
   const char* const bias[] = {"bias_ax_mps2", "bias_ay_mps2", "bias_az_mps2",
                               "bias_gx_radps", "bias_gy_radps", "bias_gz_radps"};
   for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -46,6 +46,7 @@ TEST(Consistency, AveragedNeesInsideTheChiSquareBandAndBiasesWithinThreeSigma) {
       const double sigma = d.solution.value(last, std::string("sigma_") + bias[i]);
       const double err = est - tb[i / 3](i % 3);
       ++bias_checks;
+      bias_far += std::fabs(err) > 4.0 * sigma;
       if (std::fabs(err) > 3.0 * sigma) {
         ++bias_outside;
         std::cout << "seed " << seed << " " << bias[i] << ": error " << err << " sigma " << sigma << "\n";
@@ -72,7 +73,10 @@ TEST(Consistency, AveragedNeesInsideTheChiSquareBandAndBiasesWithinThreeSigma) {
   EXPECT_GE(inside(0), 0.9) << "position NEES";
   EXPECT_GE(inside(1), 0.9) << "velocity NEES";
   EXPECT_GE(inside(2), 0.9) << "attitude NEES";
-  EXPECT_EQ(bias_outside, 0) << "estimated biases outside 3 sigma of the truth at the end";
+  // 120 draws of a consistent Gaussian estimate land outside 3 sigma at least
+  // once with 28% probability, twice with 4%: more than one is a finding.
+  EXPECT_LE(bias_outside, 1) << "estimated biases outside 3 sigma of the truth at the end";
+  EXPECT_EQ(bias_far, 0) << "estimated biases outside 4 sigma of the truth at the end";
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& 
   f.filter.delay_horizon_s = std::max(f.filter.delay_horizon_s, sc.gps.latency_s + 0.1);
 
   // The simulated van stands perfectly still when it stops.
-  f.constraints.zupt_sigma_mps = 0.002;
+  f.constraints.zupt_sigma_mps = 1e-4;
   f.mag.mode = MagMode::Vector;
   f.mag.C_m_b = sc.mag.C_m_b;
   f.mag.soft_iron = mag.soft_iron();
