@@ -36,8 +36,18 @@ void Aligner::add_mag(const Eigen::Vector3d& B_b_nT) {
 }
 
 void Aligner::add_gps(const GpsSample& g) {
+  // A receiver without velocity (e.g. a GNSS position file) still shows the
+  // vehicle's track through consecutive fixes.
+  const bool derive = !g.has_velocity && have_gps_ && g.t_ns > gps_.t_ns && g.t_ns - gps_.t_ns <= 1'500'000'000;
+  const GpsSample prev = gps_;
   gps_ = g;
   have_gps_ = true;
+  if (derive) {
+    const Eigen::Vector3d dr_e = earth::geodetic_to_ecef({g.lat_rad, g.lon_rad, g.h_m}) -
+                                 earth::geodetic_to_ecef({prev.lat_rad, prev.lon_rad, prev.h_m});
+    gps_.v_n_mps = earth::C_n_e(g.lat_rad, g.lon_rad).transpose() * dr_e / ns_to_s(g.t_ns - prev.t_ns);
+    gps_.has_velocity = true;
+  }
 }
 
 void Aligner::initial_covariance(const Eigen::Matrix3d& C_n_e, double rp_sigma, StateMatrix& P) const {
