@@ -69,9 +69,9 @@ void CovariancePropagator::nav_rows(NavRows& R, const FilterState& x, const Eige
   R.Fvpsi = -skew(C * f);
   RowBlock3 J;
   imu.accel_jacobian(x, f, J);
-  R.CJf.noalias() = C * J;
+  R.CJf.noalias() = C.lazyProduct(J);
   imu.gyro_jacobian(x, w, J);
-  R.CJw.noalias() = C * J;
+  R.CJw.noalias() = C.lazyProduct(J);
 }
 
 StateVector CovariancePropagator::process_noise(double dt) const {
@@ -81,40 +81,58 @@ StateVector CovariancePropagator::process_noise(double dt) const {
   return q;
 }
 
+// Every product is coefficient-based (lazyProduct): Eigen sends a product of
+// run-time size through its blocked GEMM (packing, kernels) once rows + cols +
+// depth >= 20, which for these 3 x k by k x n products costs more than the
+// arithmetic. Applied to transposes it forms T Phi^T column block by block.
+template <typename A, typename Out>
+void CovariancePropagator::nav_rows_times(const NavRows& R, const A& a, double dt, Out&& out) const {
+  const int a0 = accel_first_, na = accel_count_, g0 = gyro_first_, ng = gyro_count_;
+  out.template middleRows<3>(0) = a.template middleRows<3>(0) + dt * a.template middleRows<3>(3);
+  out.template middleRows<3>(3) =
+      a.template middleRows<3>(3) +
+      dt * (R.G.lazyProduct(a.template middleRows<3>(0)) - 2.0 * R.Om.lazyProduct(a.template middleRows<3>(3)) +
+            R.Fvpsi.lazyProduct(a.template middleRows<3>(6)) +
+            R.CJf.middleCols(a0, na).lazyProduct(a.middleRows(a0, na)));
+  out.template middleRows<3>(6) =
+      a.template middleRows<3>(6) + dt * (-R.Om.lazyProduct(a.template middleRows<3>(6)) +
+                                          R.CJw.middleCols(g0, ng).lazyProduct(a.middleRows(g0, ng)));
+}
+
 void CovariancePropagator::propagate(StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f,
                                      const Eigen::Vector3d& w, double dt, const ImuCorrector& imu) const {
   NavRows R;
   nav_rows(R, x, f, w, imu);
   const int n = L_.n();
   const int m = n - 9;
-  const int a0 = accel_first_, na = accel_count_, g0 = gyro_first_, ng = gyro_count_;
 
   // T = Phi P, row block by row block (P is read, T written).
   StateMatrix T(n, n);
-  T.middleRows<3>(0) = P.middleRows<3>(0) + dt * P.middleRows<3>(3);
-  T.middleRows<3>(3) = P.middleRows<3>(3) +
-                       dt * (R.G * P.middleRows<3>(0) - 2.0 * R.Om * P.middleRows<3>(3) +
-                             R.Fvpsi * P.middleRows<3>(6) + R.CJf.middleCols(a0, na) * P.middleRows(a0, na));
-  T.middleRows<3>(6) = P.middleRows<3>(6) +
-                       dt * (-R.Om * P.middleRows<3>(6) + R.CJw.middleCols(g0, ng) * P.middleRows(g0, ng));
+  nav_rows_times(R, P, dt, T.topRows<9>());
   StateVector d = StateVector::Ones(n);
   for (int i = 9; i < n; ++i)
     if (tau_inv_(i) > 0.0) d(i) = std::exp(-dt * tau_inv_(i));
   T.bottomRows(m) = d.tail(m).asDiagonal() * P.bottomRows(m);
 
-  // P = T Phi^T, column block by column block.
-  P.middleCols<3>(0) = T.middleCols<3>(0) + dt * T.middleCols<3>(3);
-  P.middleCols<3>(3) = T.middleCols<3>(3) +
-                       dt * (T.middleCols<3>(0) * R.G.transpose() - 2.0 * T.middleCols<3>(3) * R.Om.transpose() +
-                             T.middleCols<3>(6) * R.Fvpsi.transpose() +
-                             T.middleCols(a0, na) * R.CJf.middleCols(a0, na).transpose());
-  P.middleCols<3>(6) = T.middleCols<3>(6) +
-                       dt * (-T.middleCols<3>(6) * R.Om.transpose() +
-                             T.middleCols(g0, ng) * R.CJw.middleCols(g0, ng).transpose());
+  // P = T Phi^T, column block by column block: (Phi T^T)^T.
+  nav_rows_times(R, T.transpose(), dt, P.leftCols<9>().transpose());
   P.rightCols(m) = T.rightCols(m) * d.tail(m).asDiagonal();
 
   P.diagonal() += process_noise(dt);
   P = 0.5 * (P + P.transpose()).eval();
+}
+
+Eigen::Matrix<double, 9, 9> CovariancePropagator::propagate_nav(const StateMatrix& P, const FilterState& x,
+                                                                const Eigen::Vector3d& f, const Eigen::Vector3d& w,
+                                                                double dt, const ImuCorrector& imu) const {
+  NavRows R;
+  nav_rows(R, x, f, w, imu);
+  NavRowBlock T(9, L_.n());  // the navigation rows of Phi P
+  nav_rows_times(R, P, dt, T);
+  Eigen::Matrix<double, 9, 9> Pn;
+  nav_rows_times(R, T.transpose(), dt, Pn.transpose());
+  Pn.diagonal() += process_noise(dt).head<9>();
+  return Pn;
 }
 
 void CovariancePropagator::transition(StateMatrix& Phi, const FilterState& x, const Eigen::Vector3d& f,

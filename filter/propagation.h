@@ -25,6 +25,12 @@ class CovariancePropagator {
   void propagate(StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f_b_mps2,
                  const Eigen::Vector3d& w_ib_b_radps, double dt_s, const ImuCorrector& imu) const;
 
+  /// The navigation block (the first nine rows and columns) of what propagate
+  /// would give, Phi P Phi^T + Q, without forming the sensor rows: O(81 n).
+  Eigen::Matrix<double, 9, 9> propagate_nav(const StateMatrix& P, const FilterState& x,
+                                            const Eigen::Vector3d& f_b_mps2, const Eigen::Vector3d& w_ib_b_radps,
+                                            double dt_s, const ImuCorrector& imu) const;
+
   /// The dense Phi of the same step (for observability analysis and tests).
   void transition(StateMatrix& Phi, const FilterState& x, const Eigen::Vector3d& f_b_mps2,
                   const Eigen::Vector3d& w_ib_b_radps, double dt_s, const ImuCorrector& imu) const;
@@ -33,7 +39,11 @@ class CovariancePropagator {
   StateVector process_noise(double dt_s) const;
 
  private:
+  using NavRowBlock = Eigen::Matrix<double, 9, Eigen::Dynamic, Eigen::ColMajor, 9, kMaxStates>;
   struct NavRows;  // the non-zero blocks of the navigation rows of F
+  // out = the nine navigation rows of Phi a (a has the state rows).
+  template <typename A, typename Out>
+  void nav_rows_times(const NavRows& R, const A& a, double dt, Out&& out) const;
   void nav_rows(NavRows& R, const FilterState& x, const Eigen::Vector3d& f, const Eigen::Vector3d& w,
                 const ImuCorrector& imu) const;
 
