@@ -476,14 +476,12 @@ bool Navigator::solution(Solution& out) const {
   // couplings included: a tilt error and the accelerometer bias that hides
   // it cancel), so that the uncertainty matches the solution it goes with.
   const double dt = ns_to_s(out_.t_ns - x_.nav.t_ns);
-  StateMatrix Phi;
-  prop_.transition(Phi, x_, f, w, dt, imu_);
-  const auto Phi9 = Phi.topRows<9>();
-  Eigen::Matrix<double, 9, 9> P = Phi9 * P_ * Phi9.transpose();
-  P.diagonal() += prop_.process_noise(dt).head<9>();
-  Eigen::Matrix<double, 9, 9> T = Eigen::Matrix<double, 9, 9>::Zero();
-  for (int b = 0; b < 3; ++b) T.block<3, 3>(3 * b, 3 * b) = C_e_n;
-  out.P_nav_n = T * P * T.transpose();
+  const Eigen::Matrix<double, 9, 9> P = prop_.propagate_nav(P_, x_, f, w, dt, imu_);
+  // To NED, block by block: fixed-size 3 x 3 products instead of a 9 x 9
+  // block-diagonal rotation through Eigen's general product.
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out.P_nav_n.block<3, 3>(3 * i, 3 * j) = C_e_n * P.block<3, 3>(3 * i, 3 * j) * C_e_n.transpose();
   out.sigma_r_n_m = out.P_nav_n.diagonal().segment<3>(0).cwiseSqrt();
   out.sigma_v_n_mps = out.P_nav_n.diagonal().segment<3>(3).cwiseSqrt();
   // Euler-angle errors from the rotation-vector error in NED: psi_n = M d(rpy).
