@@ -50,5 +50,23 @@ Eigen::Vector3d gravity_e(const Eigen::Vector3d& r_e_m);
 /// propagation.
 Eigen::Matrix3d gravity_gradient_e(const Eigen::Vector3d& r_e_m);
 
+/// gravity_e near a moving point at a fraction of its cost: the first-order
+/// expansion g(r0) + G (r - r0) about the last point evaluated, with G from
+/// finite differences of gravity_e over 1 m, re-evaluated when r moves more
+/// than kRadius_m from r0. The expansion's error grows as |r - r0|^2 times
+/// the second derivative (~1.5e-12 1/(m s^2)): below 1e-10 m/s^2 within the
+/// radius, far below the rounding of an IMU sample.
+class GravityCache {
+ public:
+  static constexpr double kRadius_m = 5.0;
+
+  Eigen::Vector3d at(const Eigen::Vector3d& r_e_m);
+
+ private:
+  Eigen::Vector3d r0_ = Eigen::Vector3d::Constant(1e30);
+  Eigen::Vector3d g0_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d G_ = Eigen::Matrix3d::Zero();
+};
+
 }  // namespace earth
 }  // namespace navd

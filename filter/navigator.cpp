@@ -119,7 +119,7 @@ void Navigator::push_imu(const ImuSample& s) {
     } else if (corrected_ || !have_out_prev_) {
       repropagate_output();
     } else {
-      strapdown_step(out_, increment(x_, out_prev_, s));
+      strapdown_step(out_, increment(x_, out_prev_, s), out_gravity_);
       out_.t_ns = s.t_ns;
     }
     corrected_ = false;
@@ -132,7 +132,7 @@ void Navigator::repropagate_output() {
   out_ = x_.nav;
   const ImuSample* prev = &prev_;
   for (std::size_t i = 0; i < imu_buf_.size(); ++i) {
-    strapdown_step(out_, increment(x_, *prev, imu_buf_[i]));
+    strapdown_step(out_, increment(x_, *prev, imu_buf_[i]), out_gravity_);
     out_.t_ns = imu_buf_[i].t_ns;
     prev = &imu_buf_[i];
   }
@@ -231,7 +231,7 @@ void Navigator::predict(const ImuSample& s) {
     observer_->on_transition(s.t_ns, Phi);
   }
   prop_.propagate(P_, x_, f, w, dt, imu_);
-  strapdown_step(x_.nav, inc);
+  strapdown_step(x_.nav, inc, gravity_);
   x_.nav.t_ns = s.t_ns;
 }
 
@@ -255,7 +255,7 @@ int Navigator::collect_gps(const ImuSample& s, const MeasurementModel** models, 
   const ImuSample rate = as_rate(s, 1.0 / cfg_.imu.rate_hz);
   Eigen::Vector3d w, f;
   imu_.correct(x_, rate, 0.0, w, f);
-  const Eigen::Vector3d a_e = x_.nav.q_b_e * f + earth::gravity_e(x_.nav.r_e_m) -
+  const Eigen::Vector3d a_e = x_.nav.q_b_e * f + gravity_.at(x_.nav.r_e_m) -
                               2.0 * earth::omega_ie_e().cross(x_.nav.v_e_mps);
   const Eigen::Vector3d sig = g.sigma_r_n_m.cwiseMax(cfg_.gps.min_sigma_m);
   gps_pos_.set(earth::geodetic_to_ecef({g.lat_rad, g.lon_rad, g.h_m}),

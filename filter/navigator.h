@@ -119,6 +119,8 @@ class Navigator {
   FilterState x_;
   StateMatrix P_;
 
+  earth::GravityCache gravity_;      // along the delayed filter's track
+  earth::GravityCache out_gravity_;  // along the output predictor's
   NavState out_;        // output predictor at the newest sample
   ImuSample out_prev_;  // newest sample
   bool have_out_prev_ = false;

@@ -1,6 +1,5 @@
 #include "filter/strapdown.h"
 
-#include "filter/earth.h"
 #include "filter/rotation.h"
 
 namespace navd {
@@ -29,7 +28,11 @@ ImuIncrement increment_from_deltas(const Eigen::Vector3d& dth_prev, const Eigen:
   return inc;
 }
 
-void strapdown_step(NavState& s, const ImuIncrement& inc) {
+namespace {
+
+// gravity: callable giving g_e (m/s^2) at an ECEF position.
+template <typename Gravity>
+void step(NavState& s, const ImuIncrement& inc, Gravity&& gravity) {
   const double dt = inc.dt_s;
   const Eigen::Vector3d w_ie = earth::omega_ie_e();
   const Eigen::Matrix3d C_old = s.q_b_e.toRotationMatrix();
@@ -40,7 +43,7 @@ void strapdown_step(NavState& s, const ImuIncrement& inc) {
 
   // Gravity and Coriolis at the interval's midpoint; gravity changes so slowly
   // with position that r + v dt/2 is midpoint enough.
-  const Eigen::Vector3d g_mid = earth::gravity_e(s.r_e_m + 0.5 * dt * s.v_e_mps);
+  const Eigen::Vector3d g_mid = gravity(s.r_e_m + 0.5 * dt * s.v_e_mps);
   const Eigen::Vector3d v_mid = s.v_e_mps + 0.5 * (dv_e + g_mid * dt);
   const Eigen::Vector3d v_new = s.v_e_mps + dv_e + (g_mid - 2.0 * w_ie.cross(v_mid)) * dt;
 
@@ -48,6 +51,16 @@ void strapdown_step(NavState& s, const ImuIncrement& inc) {
   s.v_e_mps = v_new;
   s.q_b_e = (quat_exp(-w_ie * dt) * s.q_b_e * quat_exp(inc.dphi_b_rad)).normalized();
   s.t_ns += static_cast<std::int64_t>(dt * 1e9 + 0.5);
+}
+
+}  // namespace
+
+void strapdown_step(NavState& s, const ImuIncrement& inc) {
+  step(s, inc, [](const Eigen::Vector3d& r) { return earth::gravity_e(r); });
+}
+
+void strapdown_step(NavState& s, const ImuIncrement& inc, earth::GravityCache& gravity) {
+  step(s, inc, [&gravity](const Eigen::Vector3d& r) { return gravity.at(r); });
 }
 
 }  // namespace navd

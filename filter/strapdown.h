@@ -18,6 +18,8 @@
 #include <Eigen/Dense>
 #include <cstdint>
 
+#include "filter/earth.h"
+
 namespace navd {
 
 /// Navigation state of the IMU centre: ECEF position (m) and velocity (m/s),
@@ -53,5 +55,9 @@ ImuIncrement increment_from_deltas(const Eigen::Vector3d& dtheta_prev, const Eig
 
 /// Advances s by one interval; s.t_ns advances by dt_s. Renormalizes q_b_e.
 void strapdown_step(NavState& s, const ImuIncrement& inc);
+
+/// The same with gravity from a cache that follows s (the filter's own
+/// states): within 1e-10 m/s^2 of the exact step's, at a fraction of its cost.
+void strapdown_step(NavState& s, const ImuIncrement& inc, earth::GravityCache& gravity);
 
 }  // namespace navd
