@@ -1,6 +1,20 @@
 #include "filter/imu_correction.h"
 
 namespace navd {
+namespace {
+
+// M^-1, where M is the identity unless the scale or misalignment states have
+// moved it (always, when they are off): skipping the inverse there is exact.
+Eigen::Matrix3d inverse_of(const Eigen::Matrix3d& M) {
+  return M == Eigen::Matrix3d::Identity() ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(M.inverse());
+}
+
+// M^-1 v, exactly v when M is the identity.
+Eigen::Vector3d solve(const Eigen::Matrix3d& M, const Eigen::Vector3d& v) {
+  return M == Eigen::Matrix3d::Identity() ? v : Eigen::Vector3d(M.inverse() * v);
+}
+
+}  // namespace
 
 ImuCorrector::ImuCorrector(const ImuConfig& cfg, const StateLayout& L)
     : thermal_(cfg.thermal), L_(L), thermal_in_filter_(L.has(Block::AccelTemp)) {}
@@ -10,13 +24,13 @@ void ImuCorrector::correct(const FilterState& x, const ImuSample& s, double dt_s
   const double k = s.increments ? dt_s : 1.0;
   Eigen::Vector3d b_a = x.imu.b_a_mps2;
   if (thermal_in_filter_) b_a += thermal_.bias(x.temp_a_C);
-  f_out = accel_matrix(x.imu.s_a, x.imu.n_a).inverse() * (s.f_b_mps2 - k * b_a);
-  w_out = gyro_matrix(x.imu.s_g, x.imu.a_g).inverse() * (s.w_ib_b_radps - k * x.imu.b_g_radps);
+  f_out = solve(accel_matrix(x.imu.s_a, x.imu.n_a), s.f_b_mps2 - k * b_a);
+  w_out = solve(gyro_matrix(x.imu.s_g, x.imu.a_g), s.w_ib_b_radps - k * x.imu.b_g_radps);
 }
 
 void ImuCorrector::accel_jacobian(const FilterState& x, const Eigen::Vector3d& f, RowBlock3& J) const {
   J.setZero(3, L_.n());
-  const Eigen::Matrix3d Minv = -accel_matrix(x.imu.s_a, x.imu.n_a).inverse();
+  const Eigen::Matrix3d Minv = -inverse_of(accel_matrix(x.imu.s_a, x.imu.n_a));
   if (L_.has(Block::AccelBias)) J.middleCols<3>(L_.at(Block::AccelBias)) = Minv;
   if (L_.has(Block::AccelScale)) J.middleCols<3>(L_.at(Block::AccelScale)) = Minv * f.asDiagonal();
   if (L_.has(Block::AccelNonorth)) {
@@ -32,7 +46,7 @@ void ImuCorrector::accel_jacobian(const FilterState& x, const Eigen::Vector3d& f
 
 void ImuCorrector::gyro_jacobian(const FilterState& x, const Eigen::Vector3d& w, RowBlock3& J) const {
   J.setZero(3, L_.n());
-  const Eigen::Matrix3d Minv = -gyro_matrix(x.imu.s_g, x.imu.a_g).inverse();
+  const Eigen::Matrix3d Minv = -inverse_of(gyro_matrix(x.imu.s_g, x.imu.a_g));
   if (L_.has(Block::GyroBias)) J.middleCols<3>(L_.at(Block::GyroBias)) = Minv;
   if (L_.has(Block::GyroScale)) J.middleCols<3>(L_.at(Block::GyroScale)) = Minv * w.asDiagonal();
   if (L_.has(Block::GyroMisalign)) {
