@@ -12,79 +12,59 @@
 
 namespace navd {
 
-class ZuptModel final : public MeasurementModel {
+class ZuptModel final : public IsotropicNoiseModel<3> {
  public:
   explicit ZuptModel(const StateLayout& L) : L_(L) {}
-  void set(double sigma_mps) { var_ = sigma_mps * sigma_mps; }
+  void set(double sigma_mps) { set_sigma(sigma_mps); }
   MeasType type() const override { return MeasType::Zupt; }
-  int dim() const override { return 3; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
-  void noise(int row, MeasMatrix& R) const override {
-    R.block<3, 3>(row, row) = var_ * Eigen::Matrix3d::Identity();
-  }
 
  private:
   StateLayout L_;
-  double var_ = 1.0;
 };
 
-class ZaruModel final : public MeasurementModel {
+class ZaruModel final : public IsotropicNoiseModel<3> {
  public:
   ZaruModel(const StateLayout& L, const ImuCorrector& imu) : L_(L), imu_(imu) {}
   /// w_raw_radps: the raw gyro output averaged over the static window.
   void set(const Eigen::Vector3d& w_raw_radps, double sigma_radps) {
     raw_.w_ib_b_radps = w_raw_radps;
-    var_ = sigma_radps * sigma_radps;
+    set_sigma(sigma_radps);
   }
   MeasType type() const override { return MeasType::Zaru; }
-  int dim() const override { return 3; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
-  void noise(int row, MeasMatrix& R) const override {
-    R.block<3, 3>(row, row) = var_ * Eigen::Matrix3d::Identity();
-  }
 
  private:
   StateLayout L_;
   const ImuCorrector& imu_;
   ImuSample raw_;
-  double var_ = 1.0;
 };
 
-class NhcModel final : public MeasurementModel {
+class NhcModel final : public IsotropicNoiseModel<2> {
  public:
   NhcModel(const StateLayout& L, const Eigen::Matrix3d& C_b_v) : L_(L), C_b_v_(C_b_v) {}
-  void set(double sigma_mps) { var_ = sigma_mps * sigma_mps; }
+  void set(double sigma_mps) { set_sigma(sigma_mps); }
   MeasType type() const override { return MeasType::Nhc; }
-  int dim() const override { return 2; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
-  void noise(int row, MeasMatrix& R) const override {
-    R.block<2, 2>(row, row) = var_ * Eigen::Matrix2d::Identity();
-  }
 
  private:
   StateLayout L_;
   Eigen::Matrix3d C_b_v_;
-  double var_ = 1.0;
 };
 
-class TemperatureModel final : public MeasurementModel {
+class TemperatureModel final : public IsotropicNoiseModel<3> {
  public:
   explicit TemperatureModel(const StateLayout& L) : L_(L) {}
   void set(const Eigen::Vector3d& temp_C, double sigma_C) {
     z_ = temp_C;
-    var_ = sigma_C * sigma_C;
+    set_sigma(sigma_C);
   }
   MeasType type() const override { return MeasType::Temperature; }
-  int dim() const override { return 3; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
-  void noise(int row, MeasMatrix& R) const override {
-    R.block<3, 3>(row, row) = var_ * Eigen::Matrix3d::Identity();
-  }
 
  private:
   StateLayout L_;
   Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
-  double var_ = 1.0;
 };
 
 }  // namespace navd

@@ -12,46 +12,38 @@
 
 namespace navd {
 
-class MagVectorModel final : public MeasurementModel {
+class MagVectorModel final : public IsotropicNoiseModel<3> {
  public:
   explicit MagVectorModel(const StateLayout& L) : L_(L) {}
   /// B_b_nT: calibrated measurement in body axes; B_ref_e_nT: reference field.
   void set(const Eigen::Vector3d& B_b_nT, const Eigen::Vector3d& B_ref_e_nT, double sigma_nT) {
     z_ = B_b_nT;
     B_ref_e_ = B_ref_e_nT;
-    var_ = sigma_nT * sigma_nT;
+    set_sigma(sigma_nT);
   }
   MeasType type() const override { return MeasType::MagVector; }
-  int dim() const override { return 3; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
-  void noise(int row, MeasMatrix& R) const override {
-    R.block<3, 3>(row, row) = var_ * Eigen::Matrix3d::Identity();
-  }
 
  private:
   StateLayout L_;
   Eigen::Vector3d z_ = Eigen::Vector3d::Zero(), B_ref_e_ = Eigen::Vector3d::Zero();
-  double var_ = 1.0;
 };
 
-class MagHeadingModel final : public MeasurementModel {
+class MagHeadingModel final : public IsotropicNoiseModel<1> {
  public:
   explicit MagHeadingModel(const StateLayout& L) : L_(L) {}
   void set(const Eigen::Vector3d& B_b_nT, const Eigen::Vector3d& B_ref_n_nT, double sigma_rad) {
     B_b_ = B_b_nT;
     ref_angle_ = std::atan2(B_ref_n_nT.y(), B_ref_n_nT.x());
-    var_ = sigma_rad * sigma_rad;
+    set_sigma(sigma_rad);
   }
   MeasType type() const override { return MeasType::MagHeading; }
-  int dim() const override { return 1; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
-  void noise(int row, MeasMatrix& R) const override { R(row, row) = var_; }
 
  private:
   StateLayout L_;
   Eigen::Vector3d B_b_ = Eigen::Vector3d::Zero();
   double ref_angle_ = 0.0;
-  double var_ = 1.0;
 };
 
 /// The off-line calibration as one map: B_b = A (B_m - hard_iron), with

@@ -25,4 +25,20 @@ class MeasurementModel {
   virtual void noise(int row, MeasMatrix& R) const = 0;
 };
 
+/// A model with the same noise variance on each of its Dim rows.
+template <int Dim>
+class IsotropicNoiseModel : public MeasurementModel {
+ public:
+  int dim() const override { return Dim; }
+  void noise(int row, MeasMatrix& R) const override {
+    R.template block<Dim, Dim>(row, row) = var_ * Eigen::Matrix<double, Dim, Dim>::Identity();
+  }
+
+ protected:
+  void set_sigma(double sigma) { var_ = sigma * sigma; }
+
+ private:
+  double var_ = 1.0;
+};
+
 }  // namespace navd
