@@ -156,3 +156,82 @@ TEST(Navigator, ErrorFreeVanIsWithinMillimetresAndMillidegreesAfter120s) {
 
 }  // namespace
 }  // namespace navd
+
+namespace navd {
+namespace {
+
+// A GPS that jumps 50 m and stays there is first rejected by the gate; after
+// gps.reset_after_rejected_s of rejections the filter resets its position to
+// it, says so in its counters and status, and follows the GPS again.
+TEST(Navigator, GpsThatStaysRejectedResetsThePositionToIt) {
+  sim::Simulation s = van_150s();
+  const double jump_m = 50.0;
+  for (GpsSample& g : s.gps)
+    if (g.t_ns >= s_to_ns(100.0)) g.lat_rad += jump_m / 6.37e6;
+  const MagneticReference ref = MagneticReference::from_config(s.config.filter);
+  Navigator nav(s.config.filter, &ref);
+  std::size_t gn = 0, mn = 0;
+  NavStatus status_after_reset = NavStatus::Aligning;
+  replay(nav, s, 0, s.imu.size(), gn, mn, [&](std::size_t) {
+    if (nav.counters().gps_resets == 1 && status_after_reset == NavStatus::Aligning) status_after_reset = nav.status();
+  });
+  const NavCounters& c = nav.counters();
+  EXPECT_GT(c.rejected[static_cast<int>(MeasType::GpsPos)], 0);
+  EXPECT_EQ(c.gps_resets, 1);
+  EXPECT_EQ(status_after_reset, NavStatus::Degraded);
+  Solution sol;
+  ASSERT_TRUE(nav.solution(sol));
+  const GpsSample& last = s.gps.back();
+  const double north_m = (sol.position.lat_rad - last.lat_rad) * 6.37e6;
+  EXPECT_LT(std::fabs(north_m), 1.0) << "the solution follows the jumped GPS after the reset";
+}
+
+struct CountingObserver : LinearizationObserver {
+  int transitions = 0, measurements = 0, n = 0, rows = 0;
+  bool finite = true;
+  void on_transition(std::int64_t, const StateMatrix& Phi) override {
+    ++transitions;
+    n = static_cast<int>(Phi.cols());
+    finite &= Phi.allFinite();
+  }
+  void on_measurement(std::int64_t, const JacobianMatrix& H, const MeasMatrix& R) override {
+    ++measurements;
+    rows += static_cast<int>(H.rows());
+    finite &= H.allFinite() && R.allFinite() && H.cols() == n && R.rows() == H.rows();
+  }
+};
+
+// The filter hands out its own linearization (for the observability Gramian)
+// and a record per gated measurement (the NIS log).
+TEST(Navigator, HandsOutItsLinearizationAndUpdateRecords) {
+  const sim::Simulation& s = van_150s();
+  const MagneticReference ref = MagneticReference::from_config(s.config.filter);
+  Navigator nav(s.config.filter, &ref);
+  CountingObserver obs;
+  nav.set_observer(&obs);
+  std::size_t gn = 0, mn = 0, records = 0, accepted = 0;
+  UpdateRecord rec[64];
+  replay(nav, s, 0, s.imu.size(), gn, mn, [&](std::size_t) {
+    for (int k; (k = nav.drain_updates(rec, 64)) > 0;)
+      for (int i = 0; i < k; ++i) {
+        ++records;
+        accepted += rec[i].accepted;
+        EXPECT_TRUE(std::isfinite(rec[i].nis));
+      }
+  });
+  const NavCounters& c = nav.counters();
+  std::int64_t fused = 0, rejected = 0;
+  for (int t = 0; t < kMeasTypeCount; ++t) {
+    fused += c.fused[t];
+    rejected += c.rejected[t];
+  }
+  EXPECT_EQ(static_cast<std::int64_t>(records), fused + rejected);
+  EXPECT_EQ(static_cast<std::int64_t>(accepted), fused);
+  EXPECT_EQ(obs.n, nav.layout().n());
+  EXPECT_GT(obs.transitions, 20000) << "one transition per IMU step after alignment";
+  EXPECT_GT(obs.measurements, 1000);
+  EXPECT_TRUE(obs.finite);
+}
+
+}  // namespace
+}  // namespace navd
