@@ -200,7 +200,7 @@ void Navigator::process_delayed(const ImuSample& s) {
       if (g.has_velocity) static_.set_gps_speed(g.v_n_mps.norm(), g.sigma_v_mps, g.t_ns);
       gps_buf_.pop();
     }
-    static_.add(s.w_ib_b_radps, s.f_b_mps2);
+    add_static(s);
     aligner_.add_imu(s, static_.is_static(s.t_ns));
     while (!mag_buf_.empty() && mag_buf_.front().t_ns <= s.t_ns + half_period_ns_) {
       aligner_.add_mag(calibrated_mag_b(mag_buf_.front()));
@@ -216,8 +216,15 @@ void Navigator::process_delayed(const ImuSample& s) {
   }
   predict(s);
   prev_ = s;
-  static_.add(s.w_ib_b_radps, s.f_b_mps2);
+  add_static(s);
   fuse_epoch(s);
+}
+
+void Navigator::add_static(const ImuSample& s) {
+  // Spread and mean rate are judged on rates, whatever the sample carries;
+  // the nominal interval is close enough for that.
+  const ImuSample r = as_rate(s, 1.0 / cfg_.imu.rate_hz);
+  static_.add(r.w_ib_b_radps, r.f_b_mps2);
 }
 
 void Navigator::predict(const ImuSample& s) {

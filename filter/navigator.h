@@ -74,6 +74,7 @@ class Navigator {
  private:
   void process_delayed(const ImuSample& s);
   void predict(const ImuSample& s);
+  void add_static(const ImuSample& s);
   void fuse_epoch(const ImuSample& s);
   int collect_gps(const ImuSample& s, const MeasurementModel** models, double* gates);
   int collect_mag(const ImuSample& s, const MeasurementModel** models, double* gates);
