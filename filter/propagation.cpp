@@ -129,8 +129,18 @@ Eigen::Matrix<double, 9, 9> CovariancePropagator::propagate_nav(const StateMatri
   nav_rows(R, x, f, w, imu);
   NavRowBlock T(9, L_.n());  // the navigation rows of Phi P
   nav_rows_times(R, P, dt, T);
+  // Pn = T Phi^T, by columns: T's fixed 9 x 3 blocks keep the products vectorized.
+  const int a0 = accel_first_, na = accel_count_, g0 = gyro_first_, ng = gyro_count_;
   Eigen::Matrix<double, 9, 9> Pn;
-  nav_rows_times(R, T.transpose(), dt, Pn.transpose());
+  Pn.middleCols<3>(0) = T.middleCols<3>(0) + dt * T.middleCols<3>(3);
+  Pn.middleCols<3>(3) =
+      T.middleCols<3>(3) +
+      dt * (T.middleCols<3>(0) * R.G.transpose() - 2.0 * T.middleCols<3>(3) * R.Om.transpose() +
+            T.middleCols<3>(6) * R.Fvpsi.transpose() +
+            T.middleCols(a0, na).lazyProduct(R.CJf.middleCols(a0, na).transpose()));
+  Pn.middleCols<3>(6) =
+      T.middleCols<3>(6) + dt * (-T.middleCols<3>(6) * R.Om.transpose() +
+                                 T.middleCols(g0, ng).lazyProduct(R.CJw.middleCols(g0, ng).transpose()));
   Pn.diagonal() += process_noise(dt).head<9>();
   return Pn;
 }
