@@ -115,7 +115,6 @@ class Navigator {
   RingBuffer<UpdateRecord> records_;
 
   bool aligned_ = false;
-  bool have_prev_ = false;
   ImuSample prev_;  // last sample processed by the delayed filter
   FilterState x_;
   StateMatrix P_;
@@ -128,7 +127,7 @@ class Navigator {
   bool corrected_ = false;
 
   std::int64_t last_mag_fused_ns_ = INT64_MIN, last_constraint_ns_ = INT64_MIN;
-  std::int64_t last_gps_ok_ns_ = INT64_MIN, first_gps_reject_ns_ = INT64_MIN, last_fault_ns_ = INT64_MIN;
+  std::int64_t last_gps_ok_ns_ = INT64_MIN, last_fault_ns_ = INT64_MIN;
   std::int64_t last_reset_ns_ = INT64_MIN;
   Eigen::Vector3d ref_r_e_m_ = Eigen::Vector3d::Constant(1e30), ref_B_e_ = Eigen::Vector3d::Zero(),
                   ref_B_n_ = Eigen::Vector3d::Zero();
