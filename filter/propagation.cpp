@@ -1,6 +1,7 @@
 #include "filter/propagation.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "filter/earth.h"
 #include "filter/rotation.h"
@@ -59,6 +60,8 @@ CovariancePropagator::CovariancePropagator(const FilterConfig& cfg, const StateL
   span_of(L, {Block::AccelBias, Block::AccelScale, Block::AccelNonorth, Block::AccelTemp}, accel_first_,
           accel_count_);
   span_of(L, {Block::GyroBias, Block::GyroScale, Block::GyroMisalign}, gyro_first_, gyro_count_);
+  if (accel_count_ % 3 != 0 || gyro_count_ % 3 != 0)
+    throw std::logic_error("CovariancePropagator: IMU-error column spans must be multiples of 3 wide");
 }
 
 void CovariancePropagator::nav_rows(NavRows& R, const FilterState& x, const Eigen::Vector3d& f,
@@ -87,16 +90,22 @@ StateVector CovariancePropagator::process_noise(double dt) const {
 // arithmetic. Applied to transposes it forms T Phi^T column block by block.
 template <typename A, typename Out>
 void CovariancePropagator::nav_rows_times(const NavRows& R, const A& a, double dt, Out&& out) const {
-  const int a0 = accel_first_, na = accel_count_, g0 = gyro_first_, ng = gyro_count_;
   out.template middleRows<3>(0) = a.template middleRows<3>(0) + dt * a.template middleRows<3>(3);
   out.template middleRows<3>(3) =
       a.template middleRows<3>(3) +
       dt * (R.G.lazyProduct(a.template middleRows<3>(0)) - 2.0 * R.Om.lazyProduct(a.template middleRows<3>(3)) +
-            R.Fvpsi.lazyProduct(a.template middleRows<3>(6)) +
-            R.CJf.middleCols(a0, na).lazyProduct(a.middleRows(a0, na)));
+            R.Fvpsi.lazyProduct(a.template middleRows<3>(6)));
   out.template middleRows<3>(6) =
-      a.template middleRows<3>(6) + dt * (-R.Om.lazyProduct(a.template middleRows<3>(6)) +
-                                          R.CJw.middleCols(g0, ng).lazyProduct(a.middleRows(g0, ng)));
+      a.template middleRows<3>(6) - dt * R.Om.lazyProduct(a.template middleRows<3>(6));
+  // The sensor columns in fixed 3-wide chunks (every sensor block but the
+  // last, gps_dt, is 3 or 6 wide): a run-time inner dimension would make
+  // each coefficient a loop of its own.
+  for (int c = accel_first_; c < accel_first_ + accel_count_; c += 3)
+    out.template middleRows<3>(3) +=
+        dt * R.CJf.template middleCols<3>(c).lazyProduct(a.template middleRows<3>(c));
+  for (int c = gyro_first_; c < gyro_first_ + gyro_count_; c += 3)
+    out.template middleRows<3>(6) +=
+        dt * R.CJw.template middleCols<3>(c).lazyProduct(a.template middleRows<3>(c));
 }
 
 void CovariancePropagator::propagate(StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f,
