@@ -23,21 +23,22 @@ bool selected(const StateSelection& s, Block b) {
   return false;
 }
 
-// Names per block element, in the block's own order.
+// Names per block element, in the block's own order, with units: the
+// column names of solution.csv and truth_sensors.csv for the sensor states.
 const char* const kNames[kBlockCount][6] = {
-    {"pos_x", "pos_y", "pos_z"},
-    {"vel_x", "vel_y", "vel_z"},
-    {"att_x", "att_y", "att_z"},
-    {"bias_ax", "bias_ay", "bias_az"},
-    {"bias_gx", "bias_gy", "bias_gz"},
+    {"dr_x_m", "dr_y_m", "dr_z_m"},
+    {"dv_x_mps", "dv_y_mps", "dv_z_mps"},
+    {"psi_x_rad", "psi_y_rad", "psi_z_rad"},
+    {"bias_ax_mps2", "bias_ay_mps2", "bias_az_mps2"},
+    {"bias_gx_radps", "bias_gy_radps", "bias_gz_radps"},
     {"scale_ax", "scale_ay", "scale_az"},
-    {"nonorth_yx", "nonorth_zx", "nonorth_zy"},
+    {"nonorth_a_yx", "nonorth_a_zx", "nonorth_a_zy"},
     {"scale_gx", "scale_gy", "scale_gz"},
-    {"mis_gxy", "mis_gxz", "mis_gyx", "mis_gyz", "mis_gzx", "mis_gzy"},
-    {"temp_ax", "temp_ay", "temp_az"},
-    {"magbias_x", "magbias_y", "magbias_z"},
-    {"lever_x", "lever_y", "lever_z"},
-    {"gps_dt"},
+    {"misalign_g_xy", "misalign_g_xz", "misalign_g_yx", "misalign_g_yz", "misalign_g_zx", "misalign_g_zy"},
+    {"temp_ax_C", "temp_ay_C", "temp_az_C"},
+    {"magbias_x_nT", "magbias_y_nT", "magbias_z_nT"},
+    {"lever_x_m", "lever_y_m", "lever_z_m"},
+    {"gps_dt_s"},
 };
 
 }  // namespace

@@ -58,7 +58,9 @@ class StateLayout {
   bool has(Block b) const { return offset_[static_cast<int>(b)] >= 0; }
   /// Offset of an active block in the error-state vector; -1 when inactive.
   int at(Block b) const { return offset_[static_cast<int>(b)]; }
-  /// Short name of state i (e.g. "bias_ax"), for logs and the solution file.
+  /// Name of state i with its unit (e.g. "bias_ax_mps2"): the column name
+  /// of the sensor states in solution.csv; the ECEF error states are
+  /// named dr_*, dv_*, psi_*.
   const char* state_name(int i) const;
 
  private:

@@ -9,24 +9,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-// Column names per sensor-state block, in the block's element order.
-const std::vector<std::string>& block_columns(Block b) {
-  static const std::vector<std::string> names[kBlockCount] = {
-      {}, {}, {},
-      {"bias_ax_mps2", "bias_ay_mps2", "bias_az_mps2"},
-      {"bias_gx_radps", "bias_gy_radps", "bias_gz_radps"},
-      {"scale_ax", "scale_ay", "scale_az"},
-      {"nonorth_a_yx", "nonorth_a_zx", "nonorth_a_zy"},
-      {"scale_gx", "scale_gy", "scale_gz"},
-      {"misalign_g_xy", "misalign_g_xz", "misalign_g_yx", "misalign_g_yz", "misalign_g_zx", "misalign_g_zy"},
-      {"temp_ax_C", "temp_ay_C", "temp_az_C"},
-      {"magbias_x_nT", "magbias_y_nT", "magbias_z_nT"},
-      {"lever_x_m", "lever_y_m", "lever_z_m"},
-      {"gps_dt_s"},
-  };
-  return names[static_cast<int>(b)];
-}
-
 template <typename F>
 void for_each_sensor_block(const StateLayout& L, F&& f) {
   for (int b = static_cast<int>(Block::AccelBias); b < kBlockCount; ++b)
@@ -38,7 +20,7 @@ void for_each_sensor_block(const StateLayout& L, F&& f) {
 std::vector<std::string> parameter_columns(const StateLayout& L) {
   std::vector<std::string> c;
   for_each_sensor_block(L, [&](Block b) {
-    for (const auto& n : block_columns(b)) c.push_back(n);
+    for (int k = 0; k < block_size(b); ++k) c.push_back(L.state_name(L.at(b) + k));
   });
   return c;
 }
