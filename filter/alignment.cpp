@@ -108,7 +108,6 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
     const double yaw =
         magnetic_heading_rad(sum_B_ / n_B_, roll, pitch, mag_ref_->field_n_nT(g, cfg_.decimal_year));
     C_b_n = euler_to_C_b_n(roll, pitch, yaw);
-    method_ = "static";
   } else if (want_motion && motion_ready) {
     // Body x along the track; roll unobservable from velocity, so level with
     // a wider sigma and let the accelerometers and GPS settle it.
@@ -117,7 +116,6 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
     C_b_n = euler_to_C_b_n(0.0, pitch, yaw) * cfg_.imu.C_b_v;
     v_n = gps_.v_n_mps;
     rp_sigma = std::max(rp_sigma, 2.0 * M_PI / 180.0);
-    method_ = "in_motion";
   } else {
     return false;
   }

@@ -31,9 +31,6 @@ class Aligner {
   /// covariance and returns true.
   bool align(std::int64_t t_ns, FilterState& x, StateMatrix& P);
 
-  /// "static" or "in_motion": how the last alignment was made.
-  const char* method() const { return method_; }
-
  private:
   void initial_covariance(const Eigen::Matrix3d& C_n_e, double roll_pitch_sigma, StateMatrix& P) const;
 
@@ -47,7 +44,6 @@ class Aligner {
   GpsSample gps_;
   bool have_temp_ = false;
   Eigen::Vector3d temp_C_ = Eigen::Vector3d::Zero();
-  const char* method_ = "";
 };
 
 }  // namespace navd

@@ -65,7 +65,6 @@ class Navigator {
   /// The delayed-horizon estimate and its covariance.
   const FilterState& state() const { return x_; }
   const StateMatrix& covariance() const { return P_; }
-  std::int64_t delay_horizon_ns() const { return horizon_ns_; }
 
   /// Moves up to max pending update records (NIS log) to out; returns how many.
   int drain_updates(UpdateRecord* out, int max);
