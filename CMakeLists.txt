@@ -33,6 +33,7 @@ install(FILES data/magnetic/wmm2025.wmm data/magnetic/wmm2025.wmm.cof
 
 add_subdirectory(filter)
 add_subdirectory(config)
+add_subdirectory(drivers)
 add_subdirectory(tools)
 
 include(CTest)

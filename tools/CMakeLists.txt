@@ -22,5 +22,5 @@ target_link_libraries(navpost PUBLIC navfilter navio navconfig)
 
 file(GLOB NAVTOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/navtool/*.cpp)
 add_executable(navtool ${NAVTOOL_SOURCES})
-target_link_libraries(navtool PRIVATE navsim navpost CLI11::CLI11)
+target_link_libraries(navtool PRIVATE navsim navpost navdrivers CLI11::CLI11)
 install(TARGETS navtool DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,1 @@
+// Placeholder so navtransport configures until its first transport lands.
