@@ -1,1 +1,0 @@
-// Placeholder so navtransport configures until its first transport lands.
