@@ -1,0 +1,246 @@
+#include "drivers/gps/gps_lexer.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "drivers/gps/gps_bytes.h"
+
+namespace navd::drv::gps {
+namespace {
+
+constexpr std::uint8_t kUbxSync1 = 0xB5, kUbxSync2 = 0x62;
+constexpr std::uint8_t kNovSync1 = 0xAA, kNovSync2 = 0x44, kNovSync3 = 0x12;
+constexpr std::size_t kNovMinHeader = 28;  // the OEM4-family long header
+
+int hex_value(std::uint8_t c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  return -1;
+}
+
+}  // namespace
+
+LexerCounters operator-(const LexerCounters& a, const LexerCounters& b) {
+  LexerCounters d;
+  d.nmea = a.nmea - b.nmea;
+  d.ubx = a.ubx - b.ubx;
+  d.novatel = a.novatel - b.novatel;
+  d.checksum_errors = a.checksum_errors - b.checksum_errors;
+  d.length_errors = a.length_errors - b.length_errors;
+  d.garbage_bytes = a.garbage_bytes - b.garbage_bytes;
+  return d;
+}
+
+std::uint32_t novatel_crc32(const std::uint8_t* data, std::size_t n) {
+  return ~static_cast<std::uint32_t>(crc32(0xFFFFFFFFul, data, static_cast<uInt>(n)));
+}
+
+std::uint16_t ubx_checksum(const std::uint8_t* data, std::size_t n) {
+  std::uint8_t a = 0, b = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    a = static_cast<std::uint8_t>(a + data[i]);
+    b = static_cast<std::uint8_t>(b + a);
+  }
+  return static_cast<std::uint16_t>(a | (b << 8));
+}
+
+PacketLexer::PacketLexer(LexerProtocols accept) : accept_(accept) {}
+
+std::size_t PacketLexer::push(const std::uint8_t* data, std::size_t n) {
+  eof_ = false;
+  if (head_ > 0 && end_ + n > sizeof buf_) {
+    std::memmove(buf_, buf_ + head_, end_ - head_);
+    cur_ -= head_;
+    end_ -= head_;
+    head_ = 0;
+  }
+  const std::size_t k = std::min(n, sizeof buf_ - end_);
+  std::memcpy(buf_ + end_, data, k);
+  end_ += k;
+  return k;
+}
+
+void PacketLexer::fail() {
+  ++counters_.garbage_bytes;
+  cur_ = ++head_;
+  state_ = State::Ground;
+}
+
+bool PacketLexer::next(Packet& out) {
+  for (;;) {
+    if (cur_ >= end_) {
+      if (state_ == State::Ground) {
+        head_ = cur_ = end_ = 0;
+        return false;
+      }
+      if (!eof_) return false;
+      fail();
+      continue;
+    }
+    const State s = state_;
+    switch (step()) {
+      case Step::More: break;
+      case Step::Fail: fail(); break;
+      case Step::Accept:
+        out.data = buf_ + head_;
+        out.size = cur_ - head_;
+        if (s == State::UbxBody) {
+          out.type = PacketType::Ubx;
+          ++counters_.ubx;
+        } else if (s == State::NovBody) {
+          out.type = PacketType::Novatel;
+          ++counters_.novatel;
+        } else {
+          out.type = PacketType::Nmea;
+          ++counters_.nmea;
+        }
+        head_ = cur_;
+        state_ = State::Ground;
+        return true;
+    }
+  }
+}
+
+PacketLexer::Step PacketLexer::step() {
+  std::uint8_t c = buf_[cur_];
+  switch (state_) {
+    case State::Ground:
+      if ((c == '$' || c == '!') && accept_.nmea) {
+        state_ = State::NmeaBody;
+        nmea_sum_ = 0;
+      } else if (c == kUbxSync1 && accept_.ubx) {
+        state_ = State::UbxSync2;
+      } else if (c == kNovSync1 && accept_.novatel) {
+        state_ = State::NovSync2;
+      } else {
+        ++counters_.garbage_bytes;
+        head_ = cur_ + 1;
+      }
+      ++cur_;
+      return Step::More;
+    case State::NmeaBody:
+      // The body in one run: the per-byte dispatch dominates otherwise.
+      while (cur_ < end_) {
+        c = buf_[cur_];
+        if (c == '*') {
+          ++cur_;
+          state_ = State::NmeaCk1;
+          return Step::More;
+        }
+        if (c < 0x20 || c > 0x7E || c == '$' || c == '!') return Step::Fail;
+        if (cur_ - head_ >= kMaxNmea) {
+          ++counters_.length_errors;
+          return Step::Fail;
+        }
+        nmea_sum_ ^= c;
+        ++cur_;
+      }
+      return Step::More;
+    case State::NmeaCk1:
+      if (hex_value(c) < 0) return Step::Fail;
+      nmea_ck_ = static_cast<std::uint8_t>(hex_value(c) << 4);
+      state_ = State::NmeaCk2;
+      ++cur_;
+      return Step::More;
+    case State::NmeaCk2:
+      if (hex_value(c) < 0) return Step::Fail;
+      if ((nmea_ck_ | hex_value(c)) != nmea_sum_) {
+        ++counters_.checksum_errors;
+        return Step::Fail;
+      }
+      state_ = State::NmeaCr;
+      ++cur_;
+      return Step::More;
+    case State::NmeaCr:
+      if (c == '\n') {
+        ++cur_;
+        return Step::Accept;
+      }
+      if (c != '\r') return Step::Fail;
+      state_ = State::NmeaLf;
+      ++cur_;
+      return Step::More;
+    case State::NmeaLf:
+      if (c != '\n') return Step::Fail;
+      ++cur_;
+      return Step::Accept;
+    case State::UbxSync2:
+      if (c != kUbxSync2) return Step::Fail;
+      state_ = State::UbxBody;
+      need_ = 6;
+      ++cur_;
+      return Step::More;
+    case State::UbxBody: return ubx_body();
+    case State::NovSync2:
+      if (c != kNovSync2) return Step::Fail;
+      state_ = State::NovSync3;
+      ++cur_;
+      return Step::More;
+    case State::NovSync3:
+      if (c != kNovSync3) return Step::Fail;
+      state_ = State::NovBody;
+      need_ = 10;
+      ++cur_;
+      return Step::More;
+    case State::NovBody: return novatel_body();
+  }
+  return Step::Fail;
+}
+
+// Binary bodies are taken in whole runs up to the length they announce; the
+// checksum then decides.
+PacketLexer::Step PacketLexer::ubx_body() {
+  const std::size_t have = end_ - head_;
+  if (need_ == 6) {
+    if (have < 6) {
+      cur_ = end_;
+      return Step::More;
+    }
+    need_ = 8 + get_le<std::uint16_t>(buf_ + head_ + 4);
+    if (need_ > kMaxPacket) {
+      ++counters_.length_errors;
+      return Step::Fail;
+    }
+  }
+  if (have < need_) {
+    cur_ = end_;
+    return Step::More;
+  }
+  cur_ = head_ + need_;
+  if (ubx_checksum(buf_ + head_ + 2, need_ - 4) != get_le<std::uint16_t>(buf_ + cur_ - 2)) {
+    ++counters_.checksum_errors;
+    return Step::Fail;
+  }
+  return Step::Accept;
+}
+
+PacketLexer::Step PacketLexer::novatel_body() {
+  const std::size_t have = end_ - head_;
+  if (need_ == 10) {
+    if (have < 10) {
+      cur_ = end_;
+      return Step::More;
+    }
+    const std::size_t header = buf_[head_ + 3];
+    need_ = header + get_le<std::uint16_t>(buf_ + head_ + 8) + 4;
+    if (header < kNovMinHeader || need_ > kMaxPacket) {
+      ++counters_.length_errors;
+      return Step::Fail;
+    }
+  }
+  if (have < need_) {
+    cur_ = end_;
+    return Step::More;
+  }
+  cur_ = head_ + need_;
+  if (novatel_crc32(buf_ + head_, need_ - 4) != get_le<std::uint32_t>(buf_ + cur_ - 4)) {
+    ++counters_.checksum_errors;
+    return Step::Fail;
+  }
+  return Step::Accept;
+}
+
+}  // namespace navd::drv::gps

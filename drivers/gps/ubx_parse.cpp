@@ -1,0 +1,98 @@
+#include "drivers/gps/ubx_parse.h"
+
+#include <cmath>
+
+#include "drivers/gps/gps_bytes.h"
+
+namespace navd::drv::gps {
+namespace {
+
+constexpr double kDeg7ToRad = 1e-7 * M_PI / 180.0;
+
+// The payload of message (cls, id) with exactly `len` bytes, else nullptr.
+const std::uint8_t* payload(const std::uint8_t* packet, std::size_t size, std::uint8_t id,
+                            std::size_t len) {
+  if (size != len + 8 || packet[2] != kUbxClassNav || packet[3] != id) return nullptr;
+  return packet + 6;
+}
+
+double mm(const std::uint8_t* p) { return 1e-3 * get_le<std::int32_t>(p); }
+double umm(const std::uint8_t* p) { return 1e-3 * get_le<std::uint32_t>(p); }
+double deg7(const std::uint8_t* p) { return kDeg7ToRad * get_le<std::int32_t>(p); }
+
+}  // namespace
+
+GpsFix ubx_fix(std::uint8_t fix_type, std::uint8_t flags, bool has_carr_soln) {
+  const bool fix_ok = flags & 0x01;
+  if (!fix_ok || fix_type < 2 || fix_type > 4) return GpsFix::None;  // 0 none, 1 DR, 5 time
+  if (has_carr_soln) {
+    const int carr = (flags >> 6) & 0x03;
+    if (carr == 2) return GpsFix::RtkFixed;
+    if (carr == 1) return GpsFix::RtkFloat;
+  }
+  return (flags & 0x02) ? GpsFix::Differential : GpsFix::Single;
+}
+
+bool parse_nav_pvt(const std::uint8_t* packet, std::size_t size, UbxNavPvt& o) {
+  const std::uint8_t* p = payload(packet, size, kUbxNavPvt, kUbxNavPvtLen);
+  if (!p) return false;
+  o.itow_ms = get_le<std::uint32_t>(p);
+  o.year = get_le<std::uint16_t>(p + 4);
+  o.month = p[6];
+  o.day = p[7];
+  o.hour = p[8];
+  o.min = p[9];
+  o.sec = p[10];
+  o.valid_date = p[11] & 0x01;
+  o.valid_time = p[11] & 0x02;
+  o.fully_resolved = p[11] & 0x04;
+  o.t_acc_ns = get_le<std::uint32_t>(p + 12);
+  o.nano = get_le<std::int32_t>(p + 16);
+  o.fix = ubx_fix(p[20], p[21], true);
+  o.num_sv = p[23];
+  o.lon_rad = deg7(p + 24);
+  o.lat_rad = deg7(p + 28);
+  o.h_m = mm(p + 32);
+  o.h_msl_m = mm(p + 36);
+  o.h_acc_m = umm(p + 40);
+  o.v_acc_m = umm(p + 44);
+  o.v_n_mps = {mm(p + 48), mm(p + 52), mm(p + 56)};
+  o.s_acc_mps = umm(p + 68);
+  o.pdop = 0.01 * get_le<std::uint16_t>(p + 76);
+  return true;
+}
+
+bool parse_nav_sol(const std::uint8_t* packet, std::size_t size, UbxNavSol& o) {
+  const std::uint8_t* p = payload(packet, size, kUbxNavSol, kUbxNavSolLen);
+  if (!p) return false;
+  o.itow_ms = get_le<std::uint32_t>(p);
+  o.ftow_ns = get_le<std::int32_t>(p + 4);
+  o.week = get_le<std::int16_t>(p + 8);
+  o.fix = ubx_fix(p[10], p[11], false);
+  o.week_valid = p[11] & 0x04;
+  o.tow_valid = p[11] & 0x08;
+  for (int i = 0; i < 3; ++i) {
+    o.r_e_m[i] = 0.01 * get_le<std::int32_t>(p + 12 + 4 * i);
+    o.v_e_mps[i] = 0.01 * get_le<std::int32_t>(p + 28 + 4 * i);
+  }
+  o.p_acc_m = 0.01 * get_le<std::uint32_t>(p + 24);
+  o.s_acc_mps = 0.01 * get_le<std::uint32_t>(p + 40);
+  o.pdop = 0.01 * get_le<std::uint16_t>(p + 44);
+  o.num_sv = p[47];
+  return true;
+}
+
+bool parse_nav_posllh(const std::uint8_t* packet, std::size_t size, UbxNavPosllh& o) {
+  const std::uint8_t* p = payload(packet, size, kUbxNavPosllh, kUbxNavPosllhLen);
+  if (!p) return false;
+  o.itow_ms = get_le<std::uint32_t>(p);
+  o.lon_rad = deg7(p + 4);
+  o.lat_rad = deg7(p + 8);
+  o.h_m = mm(p + 12);
+  o.h_msl_m = mm(p + 16);
+  o.h_acc_m = umm(p + 20);
+  o.v_acc_m = umm(p + 24);
+  return true;
+}
+
+}  // namespace navd::drv::gps
