@@ -12,7 +12,9 @@ const MagDecoderConfig& checked(const MagDecoderConfig& c) {
   return c;
 }
 
-std::uint16_t get_u16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
+std::uint16_t get_u16(const std::uint8_t* p) {
+  return static_cast<std::uint16_t>(p[0] | p[1] << 8);
+}
 std::int32_t get_i24(const std::uint8_t* p) {
   const std::uint32_t u = p[0] | p[1] << 8 | static_cast<std::uint32_t>(p[2]) << 16;
   return static_cast<std::int32_t>(u ^ 0x800000u) - 0x800000;  // sign-extend bit 23
@@ -40,7 +42,9 @@ void CanMagDecoder::feed(const RawRecord& r, SampleSink& out) {
     return;
   }
   const std::uint32_t id = f->can_id & ~CAN_RTR_FLAG;
-  const int part = id == mag_can::can_id(layout_, 0) ? 0 : id == mag_can::can_id(layout_, 1) ? 1 : -1;
+  int part = -1;
+  for (int k = 0; k < 2; ++k)
+    if (id == mag_can::can_id(layout_, k)) part = k;
   if (part < 0) {
     ++other_ids_;
     return;

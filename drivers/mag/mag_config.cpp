@@ -25,14 +25,14 @@ void validate_modbus(const MagModbusLayout& m) {
               std::to_string(m.unit));
   require(m.channels == 3 || m.channels == 4, "modbus.channels",
           "must be 3 (X Y Z) or 4 (X Y Z temperature), got " + std::to_string(m.channels));
-  require(m.first_register >= 0 && m.first_register + m.channels <= 65536, "modbus.first_register",
-          "the block must lie within registers 0 .. 65535, got " +
-              std::to_string(m.first_register));
+  require(
+      m.first_register >= 0 && m.first_register + m.channels <= 65536, "modbus.first_register",
+      "the block must lie within registers 0 .. 65535, got " + std::to_string(m.first_register));
   require(std::isfinite(m.full_scale_V) && m.full_scale_V > 0, "modbus.full_scale_V",
           "must be the converter's positive full scale in volts");
   for (int i = 0; i < 3; ++i) {
-    require(std::isfinite(m.scale_nT_per_V[i]) && m.scale_nT_per_V[i] != 0,
-            "modbus.scale_nT_per_V", "each axis needs a finite, non-zero scale (nT per volt)");
+    require(std::isfinite(m.scale_nT_per_V[i]) && m.scale_nT_per_V[i] != 0, "modbus.scale_nT_per_V",
+            "each axis needs a finite, non-zero scale (nT per volt)");
     require(std::isfinite(m.offset_nT[i]), "modbus.offset_nT", "each axis needs a finite offset");
   }
   require(std::isfinite(m.poll_rate_hz) && m.poll_rate_hz > 0 && m.poll_rate_hz <= 1000,

@@ -19,7 +19,8 @@ void put_hundredths(std::int64_t v, std::vector<std::uint8_t>& out) {
   const std::uint64_t a = static_cast<std::uint64_t>(v < 0 ? -v : v);
   char digits[24];
   int n = 0;
-  for (std::uint64_t i = a / 100; n == 0 || i > 0; i /= 10) digits[n++] = static_cast<char>('0' + i % 10);
+  for (std::uint64_t i = a / 100; n == 0 || i > 0; i /= 10)
+    digits[n++] = static_cast<char>('0' + i % 10);
   while (n > 0) out.push_back(static_cast<std::uint8_t>(digits[--n]));
   out.push_back('.');
   out.push_back(static_cast<std::uint8_t>('0' + a / 10 % 10));
@@ -70,7 +71,7 @@ std::array<std::uint16_t, 4> mag_registers(const MagModbusLayout& l, const Eigen
   const auto code = [&](double volts) {
     const auto counts = round_clip(volts / l.full_scale_V * 32768.0, -32768, 32767);
     return static_cast<std::uint16_t>(l.coding == MagAdcCoding::OffsetBinary ? counts + 32768
-                                                                              : counts & 0xFFFF);
+                                                                             : counts & 0xFFFF);
   };
   std::array<std::uint16_t, 4> regs{};
   for (int i = 0; i < 3; ++i) regs[i] = code((B_m_nT[i] - l.offset_nT[i]) / l.scale_nT_per_V[i]);
@@ -86,15 +87,15 @@ void encode_mag_modbus(const MagModbusLayout& l, const Eigen::Vector3d& B_m_nT,
 }
 
 void encode_mag_can(const MagCanLayout& l, const Eigen::Vector3d& B_m_nT, std::uint16_t seq,
-                    double temp_C, double range_nT,
-                    std::array<std::vector<std::uint8_t>, 2>& out) {
+                    double temp_C, double range_nT, std::array<std::vector<std::uint8_t>, 2>& out) {
   std::int32_t raw[3];
   for (int i = 0; i < 3; ++i)
     raw[i] = static_cast<std::int32_t>(
         round_clip(B_m_nT[i] / mag_can::kLsb_nT, mag_can::kMinRaw, mag_can::kMaxRaw));
   const std::int16_t temp =
-      std::isnan(temp_C) ? mag_can::kNoTemperature
-                         : static_cast<std::int16_t>(round_clip(temp_C / mag_can::kTempLsb_C, -32767, 32767));
+      std::isnan(temp_C)
+          ? mag_can::kNoTemperature
+          : static_cast<std::int16_t>(round_clip(temp_C / mag_can::kTempLsb_C, -32767, 32767));
   std::uint8_t f0[mag_can::kFrameLength], f1[mag_can::kFrameLength];
   put_u16(f0, seq);
   put_i24(f0 + 2, raw[0]);

@@ -33,7 +33,6 @@ void encode_mag_modbus(const MagModbusLayout& l, const Eigen::Vector3d& B_m_nT,
 /// The CanFrame record payloads (raw_record.h) of frames base_id + 0 and + 1;
 /// the status over-range bit is set when a component is at or beyond range_nT.
 void encode_mag_can(const MagCanLayout& l, const Eigen::Vector3d& B_m_nT, std::uint16_t seq,
-                    double temp_C, double range_nT,
-                    std::array<std::vector<std::uint8_t>, 2>& out);
+                    double temp_C, double range_nT, std::array<std::vector<std::uint8_t>, 2>& out);
 
 }  // namespace navd::drv

@@ -26,7 +26,8 @@ Eigen::Vector3d ModbusMagDecoder::field_nT(const std::uint16_t* regs, bool& satu
   Eigen::Vector3d B;
   saturated = false;
   for (int i = 0; i < 3; ++i) {
-    const int counts = offset ? static_cast<int>(regs[i]) - 32768 : static_cast<std::int16_t>(regs[i]);
+    const int counts =
+        offset ? static_cast<int>(regs[i]) - 32768 : static_cast<std::int16_t>(regs[i]);
     const double volts = counts * layout_.full_scale_V / 32768.0;
     B[i] = layout_.scale_nT_per_V[i] * volts + layout_.offset_nT[i];
     saturated = saturated || regs[i] == lo || regs[i] == hi;
@@ -41,7 +42,8 @@ void ModbusMagDecoder::feed(const RawRecord& r, SampleSink& out) {
     return;
   }
   if (b->function != kInputRegisters || b->unit != layout_.unit ||
-      b->address != layout_.first_register || b->count != static_cast<std::size_t>(layout_.channels)) {
+      b->address != layout_.first_register ||
+      b->count != static_cast<std::size_t>(layout_.channels)) {
     ++unexpected_;
     return;
   }

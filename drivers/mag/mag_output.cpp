@@ -3,7 +3,9 @@
 namespace navd::drv {
 
 MagOutput::MagOutput(const MagDecoderConfig& c)
-    : stream_(c.stream), latency_ns_(c.latency_ns), range_nT_(c.range_nT),
+    : stream_(c.stream),
+      latency_ns_(c.latency_ns),
+      range_nT_(c.range_nT),
       has_counter_(c.transport != MagTransport::Modbus) {}
 
 bool MagOutput::accept_counter(std::uint16_t sensor_seq) {
