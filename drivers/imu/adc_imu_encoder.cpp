@@ -75,15 +75,20 @@ void AdcImuEncoder::push(const ImuSample& s, RecordSink& out) {
   } else {
     encode_scan(*prev_, s, out);
   }
+  before_ = prev_;
   prev_ = s;
 }
 
 void AdcImuEncoder::finish(RecordSink& out) {
   if (prev_) {
-    ImuSample held = *prev_;
-    held.t_ns += s_to_ns(1.0 / config_.scan_rate_hz);
-    encode_scan(*prev_, held, out);
+    // The last scan's later channels: extrapolated from the last two samples.
+    const ImuSample next = before_ ? lerp(*before_, *prev_, 2.0) : *prev_;
+    ImuSample at_next = next;
+    at_next.t_ns = prev_->t_ns + (before_ ? prev_->t_ns - before_->t_ns
+                                          : s_to_ns(1.0 / config_.scan_rate_hz));
+    encode_scan(*prev_, at_next, out);
     prev_.reset();
+    before_.reset();
   }
   flush(INT64_MAX, out);
 }

@@ -49,8 +49,8 @@ class AdcImuEncoder {
   /// rates) and writes the records that are due, in time order. Scan n is
   /// encoded once sample n+1 is known.
   void push(const ImuSample& s, RecordSink& out);
-  /// Encodes the last scan (channels held from the last sample) and writes
-  /// every record still due.
+  /// Encodes the last scan (its later channels extrapolated linearly from the
+  /// last two samples) and writes every record still due.
   void finish(RecordSink& out);
 
   std::uint64_t scans() const { return scans_; }
@@ -81,7 +81,7 @@ class AdcImuEncoder {
   std::vector<std::uint16_t> image_;  // input registers 0 .. 2 + 17 K
   std::deque<Pending> pending_;
   std::vector<std::uint8_t> bytes_;
-  std::optional<ImuSample> prev_;
+  std::optional<ImuSample> before_, prev_;
   std::uint16_t counter_;
   std::uint64_t scans_ = 0, unreachable_ = 0;
   std::int64_t next_id_ns_ = 0;
