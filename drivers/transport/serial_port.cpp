@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -44,9 +46,14 @@ tcflag_t size_flag(int data_bits) {
   return CS8;
 }
 
-// The bits of c_cflag this port sets; read back after tcsetattr, which
-// reports success when any part of the request was carried out.
 constexpr tcflag_t kCflagMask = CSIZE | PARENB | PARODD | CSTOPB | CRTSCTS;
+
+// UNIX98 pty slaves: majors 136 .. 143 (Documentation/admin-guide/devices.txt).
+bool is_pty_slave(int fd) {
+  struct stat st {};
+  return fstat(fd, &st) == 0 && S_ISCHR(st.st_mode) && major(st.st_rdev) >= 136 &&
+         major(st.st_rdev) <= 143;
+}
 
 void make_termios(const SerialLine& line, FlowControl flow, termios& t) {
   cfmakeraw(&t);
@@ -79,6 +86,24 @@ int wait_fd(int fd, short events, std::int64_t timeout_ns, short& revents) {
 }
 
 }  // namespace
+
+std::string termios_refused(const termios& want, const termios& got, bool pseudo_terminal) {
+  std::string out;
+  const auto check = [&](bool same, const char* what) {
+    if (!same) out += (out.empty() ? "" : ", ") + std::string(what);
+  };
+  const auto same_bits = [&](tcflag_t mask) { return (want.c_cflag & mask) == (got.c_cflag & mask); };
+  check(cfgetispeed(&want) == cfgetispeed(&got) && cfgetospeed(&want) == cfgetospeed(&got), "baud");
+  if (!pseudo_terminal) {
+    check(same_bits(CSIZE), "data bits");
+    check(same_bits(PARENB), "parity");
+  }
+  check(!(want.c_cflag & PARENB) || same_bits(PARODD), "odd/even");
+  check(same_bits(CSTOPB), "stop bits");
+  check(same_bits(CRTSCTS) && (want.c_iflag & (IXON | IXOFF)) == (got.c_iflag & (IXON | IXOFF)),
+        "flow control");
+  return out;
+}
 
 SerialPort::SerialPort(const SerialConfig& cfg, RecordSink& sink)
     : cfg_(cfg),
@@ -135,11 +160,16 @@ bool SerialPort::configure() {
     return false;
   }
   termios back{};
-  if (tcgetattr(fd_, &back) != 0 || (back.c_cflag & kCflagMask) != (t.c_cflag & kCflagMask) ||
-      cfgetispeed(&back) != cfgetispeed(&t) || cfgetospeed(&back) != cfgetospeed(&t)) {
-    last_error_ = "serial " + cfg_.path + ": the tty did not accept " +
-                  std::to_string(line_.baud) + " baud " + std::to_string(line_.data_bits) +
-                  parity_char(line_.parity) + std::to_string(line_.stop_bits);
+  if (tcgetattr(fd_, &back) != 0) {
+    last_error_ = "serial " + cfg_.path + ": tcgetattr: " + std::strerror(errno);
+    return false;
+  }
+  pty_ = is_pty_slave(fd_);
+  const std::string refused = termios_refused(t, back, pty_);
+  if (!refused.empty()) {
+    last_error_ = "serial " + cfg_.path + ": the tty did not take " + std::to_string(line_.baud) +
+                  " baud " + std::to_string(line_.data_bits) + parity_char(line_.parity) +
+                  std::to_string(line_.stop_bits) + " (" + refused + ")";
     return false;
   }
   return true;

@@ -7,6 +7,8 @@
 // thread drives poll().
 #pragma once
 
+#include <termios.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -32,6 +34,12 @@ struct SerialConfig {
   BackoffConfig reconnect;                   // reopen delays after a disconnect
   std::int64_t stale_after_ns = 2'000'000'000;  // silence after which the stream is stale
 };
+
+/// The parts of `want` a tty did not take, read back as `got` after
+/// tcsetattr (which succeeds when any part was carried out): "" when all
+/// were, else e.g. "parity, stop bits". A pseudo-terminal has no wire and
+/// Linux fixes it at 8 data bits without parity: those two are not asked of it.
+std::string termios_refused(const termios& want, const termios& got, bool pseudo_terminal);
 
 class SerialPort {
  public:
@@ -59,6 +67,8 @@ class SerialPort {
   /// why) when the tty refuses it.
   bool set_baud(int baud);
   int baud() const { return line_.baud; }
+  /// Whether the open device is a pseudo-terminal (tests, socat, ser2net).
+  bool is_pty() const { return pty_; }
 
   const std::string& last_error() const { return last_error_; }
   const StreamHealth& health() const { return health_; }
@@ -79,6 +89,7 @@ class SerialPort {
   std::string last_error_;
   int fd_ = -1;
   bool wanted_open_ = false;
+  bool pty_ = false;
 };
 
 }  // namespace navd::drv
