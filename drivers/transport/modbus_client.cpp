@@ -57,7 +57,7 @@ ModbusClient::ModbusClient(const ModbusConfig& cfg, RecordSink& sink)
       health_(cfg.stale_after_ns),
       reconnector_(cfg.reconnect, health_) {
   const bool tcp = std::holds_alternative<ModbusTcpLink>(cfg.link);
-  if (cfg.unit < 0 || cfg.unit > (tcp ? 255 : 247))
+  if (cfg.unit < (tcp ? 0 : 1) || cfg.unit > (tcp ? 255 : 247))
     throw std::invalid_argument(name_ + ": unit id " + std::to_string(cfg.unit) + " out of range");
   if (cfg.response_timeout_ns <= 0 || cfg.timeouts_before_reconnect < 0)
     throw std::invalid_argument(name_ + ": response_timeout must be > 0, timeouts_before_reconnect >= 0");
