@@ -31,6 +31,9 @@ void put64(std::uint64_t v, std::uint8_t* p) {
 }
 
 std::uint32_t crc(std::uint32_t c, const std::uint8_t* p, std::size_t n) {
+  // zlib's crc32() returns 0 for a null buffer (its initialiser), and an
+  // empty payload's data may be null.
+  if (n == 0) return c;
   // zlib takes uInt lengths; every length here is capped far below 4 GiB.
   return static_cast<std::uint32_t>(crc32(c, p, static_cast<uInt>(n)));
 }
