@@ -3,9 +3,11 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <stdexcept>
 
 namespace navd::drv::navlog {
 namespace {
@@ -14,6 +16,12 @@ int open_or_throw(const std::string& path, int flags) {
   const int fd = ::open(path.c_str(), flags | O_CLOEXEC, 0644);
   if (fd < 0) throw NavlogError(path, 0, std::string("cannot open for writing: ") + std::strerror(errno));
   return fd;
+}
+
+void check_options(const WriterOptions& opt) {
+  if (opt.flush_interval_ms < 0)
+    throw std::invalid_argument("navlog writer: flush_interval_ms " +
+                                std::to_string(opt.flush_interval_ms) + " is negative");
 }
 
 std::int64_t clock_ns(clockid_t id) {
@@ -33,6 +41,7 @@ NavlogWriter::NavlogWriter(const std::string& path, int fd, Header header, std::
 
 std::unique_ptr<NavlogWriter> NavlogWriter::create(const std::string& path, const Header& header,
                                                    const WriterOptions& opt) {
+  check_options(opt);
   std::vector<std::uint8_t> bytes;
   encode_header(header, bytes);
   const int fd = open_or_throw(path, O_WRONLY | O_CREAT | O_TRUNC);
@@ -45,6 +54,7 @@ std::unique_ptr<NavlogWriter> NavlogWriter::create(const std::string& path, cons
 
 std::unique_ptr<NavlogWriter> NavlogWriter::append(const std::string& path,
                                                    const WriterOptions& opt) {
+  check_options(opt);
   NavlogReader reader = NavlogReader::open(path);
   for (RawRecord r; reader.next(r);) {
   }
@@ -83,7 +93,11 @@ void NavlogWriter::record(const RawRecord& r) {
     used_ += n;
   }
   ++records_;
-  if (used_ > 0 && r.t_ns - oldest_t_ns_ >= opt_.flush_interval_ms * 1'000'000) flush();
+  // Unsigned difference: record times may span the whole i64 range.
+  if (used_ > 0 && r.t_ns >= oldest_t_ns_ &&
+      static_cast<std::uint64_t>(r.t_ns) - static_cast<std::uint64_t>(oldest_t_ns_) >=
+          static_cast<std::uint64_t>(opt_.flush_interval_ms) * 1'000'000u)
+    flush();
 }
 
 void NavlogWriter::write_unbuffered(const RawRecord& r) {
@@ -104,15 +118,31 @@ void NavlogWriter::flush() {
 
 void NavlogWriter::close() {
   if (fd_ < 0) return;
-  flush();
   const int fd = fd_;
+  try {
+    flush();
+  } catch (const NavlogError&) {
+    fd_ = -1;
+    ::close(fd);
+    throw;
+  }
   fd_ = -1;
   if (::close(fd) != 0)
     throw NavlogError(path_, written_, std::string("close failed: ") + std::strerror(errno));
 }
 
 void NavlogWriter::write_out() {
-  write_all(buf_.data(), used_);
+  const std::uint64_t before = written_;
+  try {
+    write_all(buf_.data(), used_);
+  } catch (const NavlogError&) {
+    // Keep only what did not reach the file, so a retry neither loses nor
+    // duplicates records.
+    const std::size_t done = static_cast<std::size_t>(written_ - before);
+    std::memmove(buf_.data(), buf_.data() + done, used_ - done);
+    used_ -= done;
+    throw;
+  }
   used_ = 0;
 }
 

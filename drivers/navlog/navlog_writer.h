@@ -20,7 +20,7 @@ namespace navd::drv::navlog {
 
 struct WriterOptions {
   /// Longest time a record waits in the buffer, in record time; 0 writes
-  /// every record through at once.
+  /// every record through at once; negative is refused.
   std::int64_t flush_interval_ms = 100;
   /// Buffer size; a larger record bypasses the buffer.
   std::size_t buffer_bytes = 64 * 1024;

@@ -147,15 +147,16 @@ TEST_F(NavlogCli, DumpReportsDamageWithItsOffset) {
                                   std::to_string(ends[11] - ends[10]) + " damaged bytes skipped"));
 }
 
-// Selected by time after the first record, [from, to), and by stream.
+// Selected by time after the first record, [from, to), and by stream; the
+// data-ready edges fall exactly on both bounds.
 TEST_F(NavlogCli, CutByTimeAndStream) {
   const std::string out = dir_.file("cut.navlog");
-  const Result r = navtool("log cut " + path_ + " --out " + out + " --from-s 0.5 --to-s 1.25 --stream 0,1");
+  const Result r = navtool("log cut " + path_ + " --out " + out + " --from-s 0.5 --to-s 1.25 --stream 0,1,3");
   ASSERT_EQ(r.status, 0) << r.output;
   std::vector<OwnedRecord> expected;
   for (const OwnedRecord& rec : records_) {
     const std::int64_t rel = rec.t_ns - kT0;
-    if (rel >= 500 * kMs && rel < 1250 * kMs && (rec.stream == 0 || rec.stream == 1)) expected.push_back(rec);
+    if (rel >= 500 * kMs && rel < 1250 * kMs && rec.stream != 2) expected.push_back(rec);
   }
   EXPECT_THAT(r.output, HasSubstr(out + ": " + std::to_string(expected.size()) + " of 920 records"));
   nl::NavlogReader rd = nl::NavlogReader::open(out);
@@ -167,7 +168,8 @@ TEST_F(NavlogCli, CutByTimeAndStream) {
 
   std::set<int> streams;
   for (const auto& rec : expected) streams.insert(rec.stream);
-  EXPECT_EQ(streams, (std::set<int>{0, 1}));
+  EXPECT_EQ(streams, (std::set<int>{0, 1, 3}));
+  EXPECT_EQ(expected.front().t_ns, kT0 + 500 * kMs);
   const Result info = navtool("log info " + out);
   EXPECT_THAT(info.output, HasSubstr("records: " + std::to_string(expected.size()) + ","));
 }

@@ -169,6 +169,14 @@ TEST(NavlogWriter, ZeroIntervalWritesEveryRecordThrough) {
   }
 }
 
+TEST(NavlogWriter, ANegativeFlushIntervalIsRefused) {
+  TempDir dir;
+  nl::WriterOptions opt;
+  opt.flush_interval_ms = -1;
+  EXPECT_THROW(nl::NavlogWriter::create(dir.file("a.navlog"), test_header(), opt), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir.file("a.navlog")));
+}
+
 TEST(NavlogWriter, RecordsAboveTheBufferBypassIt) {
   TempDir dir;
   const std::string path = dir.file("a.navlog");

@@ -1,6 +1,7 @@
 // navtool log info|dump|cut: inspect and extract navlog recordings
 // (docs/navlog.md). Damage in a file is reported with its offset, never fatal.
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -36,6 +37,10 @@ struct Opts {
 };
 
 double to_s(std::int64_t t_ns) { return static_cast<double>(t_ns) * 1e-9; }
+// In double: no overflow whatever times a file holds.
+double rel_s(std::int64_t t_ns, std::int64_t t0_ns) {
+  return (static_cast<double>(t_ns) - static_cast<double>(t0_ns)) * 1e-9;
+}
 
 std::string utc(std::int64_t unix_ns) {
   if (unix_ns == 0) return "unknown time";
@@ -149,7 +154,7 @@ int do_info(const Opts& o) {
   std::printf("%6s  %-6s  %9s  %11s  %17s  %17s  %10s\n", "stream", "kind", "records", "bytes",
               "first_s", "last_s", "rate_Hz");
   for (const auto& [key, s] : streams) {
-    const double span = to_s(s.last_ns - s.first_ns);
+    const double span = rel_s(s.last_ns, s.first_ns);
     char rate[32] = "-";
     if (s.records > 1 && span > 0) std::snprintf(rate, sizeof rate, "%.3f", (s.records - 1) / span);
     std::printf("%6u  %-6s  %9" PRIu64 "  %11" PRIu64 "  %17.9f  %17.9f  %10s\n", key.first,
@@ -184,7 +189,7 @@ int do_dump(const Opts& o) {
       have_first = true;
     }
     if (o.stream >= 0 && r.stream != o.stream) continue;
-    std::printf("%.9f +%.6f stream=%u %s len=%zu %s\n", to_s(r.t_ns), to_s(r.t_ns - first_ns),
+    std::printf("%.9f +%.6f stream=%u %s len=%zu %s\n", to_s(r.t_ns), rel_s(r.t_ns, first_ns),
                 r.stream, nl::kind_name(r.kind).c_str(), r.size, payload_text(r, o.hex).c_str());
     if (o.limit > 0 && ++printed == o.limit) return 0;
   }
@@ -199,6 +204,8 @@ int do_cut(const Opts& o) {
     throw std::runtime_error(o.out + ": the output would overwrite the input");
   nl::NavlogReader rd = nl::NavlogReader::open(o.file);
   const std::set<int> wanted(o.streams.begin(), o.streams.end());
+  // Bounds in whole ns, so 0.5 s selects a record 500000000 ns in exactly.
+  const double from_ns = std::round(o.from_s * 1e9), to_ns = std::round(o.to_s * 1e9);
   nl::WriterOptions wo;
   wo.flush_interval_ms = std::numeric_limits<std::int64_t>::max() / 2'000'000;  // only when full
   auto w = nl::NavlogWriter::create(o.out, rd.header(), wo);
@@ -209,8 +216,8 @@ int do_cut(const Opts& o) {
       first_ns = r.t_ns;
       have_first = true;
     }
-    const double rel_s = to_s(r.t_ns - first_ns);
-    if (rel_s < o.from_s || rel_s >= o.to_s) continue;
+    const double t_ns = static_cast<double>(r.t_ns) - static_cast<double>(first_ns);
+    if (t_ns < from_ns || t_ns >= to_ns) continue;
     if (!wanted.empty() && wanted.count(r.stream) == 0) continue;
     w->record(r);
   }
