@@ -116,7 +116,7 @@ struct AlignConfig {
 
 struct FilterOptions {
   int max_iterations = 3;              // 1 is the plain EKF
-  double convergence_tol = 1e-9;       // on the norm of the iterate's change
+  double convergence_tol = 1e-5;       // on the iterate's change, in prior sigmas of each state
   double delay_horizon_s = 0.2;        // fusion runs this far behind the newest IMU sample
   double output_rate_hz = 200.0;
   Eigen::Vector3d output_point_b_m = Eigen::Vector3d::Zero();  // IMU centre by default

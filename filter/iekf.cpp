@@ -68,6 +68,10 @@ UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const Measure
   if (accepted == 0) return st;
 
   const FilterState prior = x;
+  // Convergence is judged in units of each state's prior sigma: an absolute
+  // test on the mixed-unit step cannot pass where the ECEF position's
+  // rounding (~1e-9 m at 6.4e6 m) is above the tolerance.
+  const StateVector inv_sigma = P.diagonal().cwiseSqrt().cwiseInverse();
   StateVector d_i = StateVector::Zero(n);
   GainMatrix K;
   JacobianMatrix Ht;
@@ -93,7 +97,7 @@ UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const Measure
       return st;
     }
     st.iterations = it + 1;
-    const double step = (d_next - d_i).norm();
+    const double step = (d_next - d_i).cwiseProduct(inv_sigma).cwiseAbs().maxCoeff();
     d_i = d_next;
     x = boxplus(prior, d_i, L_);
     if (step <= tol_) {

@@ -40,6 +40,9 @@ struct UpdateStats {
 
 class IteratedUpdate {
  public:
+  /// Iterates until no state's step changes by more than convergence_tol of
+  /// its prior sigma (max over the states k of |d_{i+1,k} - d_{i,k}| /
+  /// sqrt(P_kk)), at most max_iterations times.
   IteratedUpdate(const StateLayout& L, int max_iterations, double convergence_tol);
 
   /// Gates each model on its own NIS at the prior against gate[k] (<= 0: no
