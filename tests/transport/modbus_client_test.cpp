@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <modbus/modbus.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <memory>
 #include <stdexcept>
