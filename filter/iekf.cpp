@@ -50,11 +50,16 @@ UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const Measure
   JacobianMatrix H;
   MeasMatrix R;
   evaluate(x, models, count, all.data(), r, H, &R);
+  // The models' innovation covariances are the diagonal blocks of one
+  // H P H^T: two products for the batch instead of two per model.
+  JacobianMatrix HP;
+  HP.noalias() = H * P;
+  MeasMatrix HPHt;
+  HPHt.noalias() = HP * H.transpose();
   int row = 0, accepted = 0;
   for (int k = 0; k < count; ++k) {
     const int d = models[k]->dim();
-    const auto Hk = H.middleRows(row, d);
-    MeasMatrix S = Hk * P * Hk.transpose() + R.block(row, row, d, d);
+    MeasMatrix S = HPHt.block(row, row, d, d) + R.block(row, row, d, d);
     Eigen::LLT<MeasMatrix> llt(S);
     ModelOutcome& o = st.outcome[k];
     o.type = models[k]->type();
@@ -73,15 +78,16 @@ UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const Measure
   // rounding (~1e-9 m at 6.4e6 m) is above the tolerance.
   const StateVector inv_sigma = P.diagonal().cwiseSqrt().cwiseInverse();
   StateVector d_i = StateVector::Zero(n);
-  GainMatrix K;
+  GainMatrix K, PHt;
   JacobianMatrix Ht;
+  MeasMatrix S;
   for (int it = 0; it < max_iterations_; ++it) {
     evaluate(x, models, count, use.data(), r, H, it == 0 ? &R : nullptr);
     Ht = H;
     Ht.middleCols<3>(ia) = H.middleCols<3>(ia) * so3_left_jacobian(d_i.segment<3>(ia));
     const MeasVector nu = r + Ht * d_i;
-    const GainMatrix PHt = P * Ht.transpose();
-    MeasMatrix S = Ht * PHt;
+    PHt.noalias() = P * Ht.transpose();
+    S.noalias() = Ht * PHt;
     S += R;
     Eigen::LLT<MeasMatrix> llt(S);
     if (llt.info() != Eigen::Success) {
@@ -106,10 +112,17 @@ UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const Measure
     }
   }
 
-  StateMatrix IKH = StateMatrix::Identity(n, n);
-  IKH.noalias() -= K * Ht;
-  StateMatrix Pn = IKH * P * IKH.transpose();
-  Pn.noalias() += K * R * K.transpose();
+  // Joseph form (I - K Ht) P (I - K Ht)^T + K R K^T, expanded with the
+  // products the last iteration already formed, P Ht^T and S = Ht P Ht^T + R:
+  //   P - K (P Ht^T)^T - (P Ht^T) K^T + K S K^T
+  // (valid for any K, as the product form is), three n x m products instead
+  // of two n x n x n ones.
+  StateMatrix KPHt;
+  KPHt.noalias() = K * PHt.transpose();
+  GainMatrix KS;
+  KS.noalias() = K * S;
+  StateMatrix Pn = P - KPHt - KPHt.transpose();
+  Pn.noalias() += KS * K.transpose();
   // Reset to the posterior's tangent space: only the attitude rows and
   // columns change, so G P G^T is formed on those alone.
   const Eigen::Matrix3d J = so3_left_jacobian(d_i.segment<3>(ia));
