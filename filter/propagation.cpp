@@ -115,20 +115,26 @@ void CovariancePropagator::propagate(StateMatrix& P, const FilterState& x, const
   const int n = L_.n();
   const int m = n - 9;
 
-  // T = Phi P, row block by row block (P is read, T written).
-  StateMatrix T(n, n);
-  nav_rows_times(R, P, dt, T.topRows<9>());
+  // With P symmetric, T = Phi P has the transpose U = P Phi^T, whose columns
+  // are contiguous: its first nine are the nine computed rows of T, the rest
+  // P's sensor columns scaled by the sensor rows' diagonal d. The new
+  // navigation rows are then Phi's applied to U, vectorized like T's, and the
+  // sensor corner is d_i d_j P_ij; both are symmetric as written.
+  NavRowBlock T(9, n);  // the navigation rows of Phi P
+  nav_rows_times(R, P, dt, T);
   StateVector d = StateVector::Ones(n);
   for (int i = 9; i < n; ++i)
     if (tau_inv_(i) > 0.0) d(i) = std::exp(-dt * tau_inv_(i));
-  T.bottomRows(m) = d.tail(m).asDiagonal() * P.bottomRows(m);
-
-  // P = T Phi^T, column block by column block: (Phi T^T)^T.
-  nav_rows_times(R, T.transpose(), dt, P.leftCols<9>().transpose());
-  P.rightCols(m) = T.rightCols(m) * d.tail(m).asDiagonal();
-
+  StateMatrix U(n, n);
+  U.leftCols<9>() = T.transpose();
+  U.rightCols(m) = P.rightCols(m) * d.tail(m).asDiagonal();
+  NavRowBlock V(9, n);  // the navigation rows of Phi P Phi^T
+  nav_rows_times(R, U, dt, V);
+  P.bottomRightCorner(m, m).array() *= (d.tail(m) * d.tail(m).transpose()).array();
+  P.topRows<9>() = V;
+  P.bottomLeftCorner(m, 9) = V.rightCols(m).transpose();
+  P.topLeftCorner<9, 9>() = 0.5 * (V.leftCols<9>() + V.leftCols<9>().transpose());
   P.diagonal() += process_noise(dt);
-  P = 0.5 * (P + P.transpose()).eval();
 }
 
 Eigen::Matrix<double, 9, 9> CovariancePropagator::propagate_nav(const StateMatrix& P, const FilterState& x,
