@@ -8,9 +8,11 @@
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
+#include <type_traits>
 #include <vector>
 
 #include "config/config_schema.h"
+#include "config/device_checks.h"
 #include "filter/rotation.h"
 
 namespace navd {
@@ -47,6 +49,8 @@ struct KnownKeys {
   template <class... A> void matrix3(const char* k, A&&...) { add(k); }
   template <class... A> void optional_vec3(const char* k, A&&...) { add(k); }
   template <class... A> void thermal(const char* k, A&&...) { add(k); }
+  template <class... A> void int_list(const char* k, A&&...) { add(k); }
+  template <class... A> void seconds_ns(const char* k, A&&...) { add(k); }
 };
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -116,14 +120,30 @@ class Reader {
     if (const toml::node* n = find(key)) out = unit.to_si(read_number(*n, key, range));
   }
 
-  void integer(const char* key, int& out, int min, const char*) {
-    if (const toml::node* n = find(key)) {
-      if (!n->is_integer()) fail(*n, key, "expected an integer, got " + type_name(*n));
-      const int64_t v = n->as_integer()->get();
-      if (v < min || v > 1000000) fail(*n, key, "must be between " + std::to_string(min) +
-                                                    " and 1000000, got " + std::to_string(v));
-      out = static_cast<int>(v);
+  template <class Int>
+  void integer(const char* key, Int& out, std::int64_t min, std::int64_t max, const char*) {
+    if (const toml::node* n = find(key)) out = static_cast<Int>(read_integer(*n, key, min, max));
+  }
+
+  // A fixed-length array (std::array) or any length (std::vector) of integers.
+  template <class List>
+  void int_list(const char* key, List& out, std::int64_t min, std::int64_t max, const char*) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    if (!a) fail(*n, key, "expected an array of integers, got " + type_name(*n));
+    if constexpr (std::is_same_v<List, std::vector<int>>) {
+      out.assign(a->size(), 0);
+    } else if (a->size() != out.size()) {
+      fail(*n, key, "expected an array of " + std::to_string(out.size()) + " integers, got " +
+                        std::to_string(a->size()));
     }
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out[i] = static_cast<int>(read_integer(*a->get(i), key, min, max));
+  }
+
+  void seconds_ns(const char* key, std::int64_t& out, const char*) {
+    if (const toml::node* n = find(key)) out = s_to_ns(read_number(*n, key, Range::NonNegative));
   }
 
   void text(const char* key, std::string& out, const char*) {
@@ -202,6 +222,16 @@ class Reader {
     if (range == Range::Positive && !(v > 0.0)) fail(n, key, "must be > 0" + got.str());
     if (range == Range::Probability && !(v > 0.0 && v < 1.0))
       fail(n, key, "must be between 0 and 1 (exclusive)" + got.str());
+    return v;
+  }
+
+  std::int64_t read_integer(const toml::node& n, const std::string& key, std::int64_t min,
+                            std::int64_t max) const {
+    if (!n.is_integer()) fail(n, key, "expected an integer, got " + type_name(n));
+    const std::int64_t v = n.as_integer()->get();
+    if (v < min || v > max)
+      fail(n, key, "must be between " + std::to_string(min) + " and " + std::to_string(max) +
+                       ", got " + std::to_string(v));
     return v;
   }
 
@@ -296,6 +326,10 @@ NavdConfig parse_config(std::string_view toml_text, const std::string& source_na
   check_known(root, "", known, source_name);
   Reader reader(root, source_name);
   config_detail::visit_schema(reader, config);
+  config_detail::finish_devices(config, source_name, [&root](const std::string& key) {
+    const toml::node_view<const toml::node> n = std::as_const(root).at_path(key);
+    return n ? line_of(n.node()->source()) : 0;
+  });
   config.source = source_name;
   return config;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "config/devices.h"
 #include "filter/filter_config.h"
 
 namespace navd {
@@ -21,6 +22,7 @@ struct OutputConfig {
 struct NavdConfig {
   FilterConfig filter;
   OutputConfig output;
+  DevicesConfig devices;
   std::string source;  // the file (or name) the config was read from; empty for defaults
 };
 

@@ -4,46 +4,17 @@
 //
 // visit_schema(v, config) calls, in file order, v.section(name, comment) and
 // per key one of v.flag / number / integer / text / choice / vec3 / rotation /
-// matrix3 / optional_vec3 / thermal with the key, a reference to the member it
-// sets (const when writing) and, for numbers, the factor from the file's unit
-// to SI.
+// matrix3 / optional_vec3 / thermal / int_list / seconds_ns with the key, a
+// reference to the member it sets (const when writing) and, for numbers, the
+// factor from the file's unit to SI; integers and integer lists with their range.
 #pragma once
 
 #include <array>
-#include <cmath>
 
-#include "config/config_loader.h"
+#include "config/device_schema.h"
+#include "config/schema_types.h"
 
 namespace navd::config_detail {
-
-enum class Range { Any, NonNegative, Positive, Probability };
-
-template <class E>
-struct Choice {
-  const char* name;
-  E value;
-};
-
-// A file unit: si = file * mul / div. Mostly one operation (mul or div is 1,
-// which is exact): each rounding leaves some doubles unreachable from any file
-// value, which to_toml then cannot write back exactly. Degrees are
-// file * pi / 180, the way filter_config.h writes its defaults; micro-units
-// divide so that 100 ppm is exactly 1e-4.
-struct Unit {
-  double mul = 1.0, div = 1.0;
-  double to_si(double file_value) const { return file_value * mul / div; }
-};
-
-constexpr Unit kSI{};
-constexpr Unit kDeg{M_PI, 180.0};                         // deg -> rad
-constexpr Unit kDegPerSqrtH{M_PI / 180.0 / 60.0};         // deg/sqrt(h) -> rad/sqrt(s)
-constexpr Unit kDegPerH{M_PI / 180.0 / 3600.0};           // deg/h -> rad/s
-constexpr Unit kDegPerHPerSqrtH{M_PI / 180.0 / 3600.0 / 60.0};  // deg/h/sqrt(h) -> rad/s/sqrt(s)
-constexpr Unit kPerSqrtH{1.0, 60.0};                      // x/sqrt(h) -> x/sqrt(s)
-constexpr Unit kMilliG{9.80665e-3};                       // mg -> m/s^2
-constexpr Unit kMilliGPerSqrtH{9.80665e-3 / 60.0};        // mg/sqrt(h) -> m/s^2/sqrt(s)
-constexpr Unit kMicro{1.0, 1e6};                          // ppm, urad -> 1, rad
-constexpr Unit kMicroPerSqrtH{1.0, 6e7};                  // ppm/sqrt(h) -> 1/sqrt(s)
 
 constexpr std::array<Choice<ImuData>, 2> kImuData{{{"rate", ImuData::Rate},
                                                    {"increment", ImuData::Increment}}};
@@ -201,7 +172,7 @@ void visit_schema(V& v, Config& c) {
 
   auto& f = c.filter.filter;
   v.section("filter", "iterated EKF");
-  v.integer("max_iterations", f.max_iterations, 1, "IEKF iterations (1 = plain EKF)");
+  v.integer("max_iterations", f.max_iterations, 1, 1000000, "IEKF iterations (1 = plain EKF)");
   v.number("convergence_tol", f.convergence_tol, kSI, Range::Positive,
            "stop iterating when the error-state step is smaller");
   v.number("delay_horizon_s", f.delay_horizon_s, kSI, Range::NonNegative,
@@ -212,6 +183,8 @@ void visit_schema(V& v, Config& c) {
   v.vec3("point_b_m", f.output_point_b_m, "output point in body axes");
   v.flag("covariance", c.output.covariance, "add the covariance to solution.csv");
   v.text("nis_log", c.output.nis_log, "per-update normalised innovations file (empty: none)");
+
+  visit_devices(v, c);
 }
 
 }  // namespace navd::config_detail

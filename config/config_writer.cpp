@@ -71,7 +71,19 @@ class Writer {
   void number(const char* key, double si, config_detail::Unit unit, Range, const char* c) {
     line(key, format(to_file_unit(si, unit)), c);
   }
-  void integer(const char* key, int i, int, const char* c) { line(key, std::to_string(i), c); }
+  template <class Int>
+  void integer(const char* key, Int i, std::int64_t, std::int64_t, const char* c) {
+    line(key, std::to_string(i), c);
+  }
+  template <class List>
+  void int_list(const char* key, const List& l, std::int64_t, std::int64_t, const char* c) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < l.size(); ++i) s += (i ? ", " : "") + std::to_string(l[i]);
+    line(key, s + "]", c);
+  }
+  void seconds_ns(const char* key, std::int64_t ns, const char* c) {
+    line(key, format(ns_to_s(ns)), c);
+  }
   void text(const char* key, const std::string& s, const char* c) { line(key, quote(s), c); }
 
   template <class E, std::size_t N>

@@ -65,6 +65,7 @@ class ConfigDiff {
     rotation("mag.C_m_b", x.mag.C_m_b, y.mag.C_m_b);
     eq("output.covariance", a.output.covariance, b.output.covariance);
     eq("output.nis_log", a.output.nis_log, b.output.nis_log);
+    compare_devices(a.devices, b.devices);
   }
 
   /// Names of the members that differ.
@@ -73,6 +74,42 @@ class ConfigDiff {
   int fields() const { return fields_; }
 
  private:
+  // The members the [*.device] keys set; the ones derived from other keys
+  // (use_data_ready, thermal_in_filter, the magnetometer's line) are not keys.
+  void compare_devices(const DevicesConfig& x, const DevicesConfig& y) {
+#define NAVD_EQ(m) eq(#m, x.m, y.m)
+#define NAVD_LINK(l)                                                                        \
+  NAVD_EQ(l.kind), NAVD_EQ(l.path), NAVD_EQ(l.line.baud), NAVD_EQ(l.line.data_bits);         \
+  NAVD_EQ(l.line.parity), NAVD_EQ(l.line.stop_bits), NAVD_EQ(l.flow), NAVD_EQ(l.host);       \
+  NAVD_EQ(l.port), NAVD_EQ(l.unit), NAVD_EQ(l.response_timeout_s), NAVD_EQ(l.poll_rate_hz); \
+  NAVD_EQ(l.interface)
+#define NAVD_EDGE(e) NAVD_EQ(e.enabled), NAVD_EQ(e.chip), NAVD_EQ(e.line)
+    NAVD_LINK(imu_link);
+    NAVD_LINK(gps_link);
+    NAVD_LINK(mag_link);
+    NAVD_EDGE(imu_data_ready);
+    NAVD_EDGE(gps_pps);
+    NAVD_EQ(imu_calibration_file);
+    NAVD_EQ(imu.card_stream), NAVD_EQ(imu.can_base_id), NAVD_EQ(imu.model);
+    NAVD_EQ(imu.strict_device_id), NAVD_EQ(imu.scan_rate_hz), NAVD_EQ(imu.full_scale_V);
+    NAVD_EQ(imu.channel_period_s), NAVD_EQ(imu.scan_start_offset_s), NAVD_EQ(imu.ring_size);
+    NAVD_EQ(imu.read_latency_s), NAVD_EQ(imu.clock_leak_ppm), NAVD_EQ(imu.gyro_channel);
+    NAVD_EQ(imu.accel_channel), NAVD_EQ(imu.accel_temp_channel), NAVD_EQ(imu.gyro_temp_channel);
+    NAVD_EQ(imu.scan_order), NAVD_EQ(imu.data_ready_stream);
+    NAVD_EQ(gps.gps_stream), NAVD_EQ(gps.protocol), NAVD_EQ(gps.leap_seconds);
+    NAVD_EQ(gps.latency_s), NAVD_EQ(gps.clock_window), NAVD_EQ(gps.default_sigma_h_m);
+    NAVD_EQ(gps.default_sigma_up_m), NAVD_EQ(gps.default_sigma_v_mps), NAVD_EQ(gps.min_fix);
+    NAVD_EQ(gps.hunt_bauds), NAVD_EQ(gps.setup), NAVD_EQ(gps.rate_hz), NAVD_EQ(gps.ubx_port);
+    NAVD_EQ(gps.novatel_port), NAVD_EQ(gps.pps_stream), NAVD_EQ(gps.pps_rising);
+    NAVD_EQ(mag.transport), NAVD_EQ(mag.stream), NAVD_EQ(mag.latency_ns), NAVD_EQ(mag.range_nT);
+    NAVD_EQ(mag.modbus.first_register), NAVD_EQ(mag.modbus.channels), NAVD_EQ(mag.modbus.coding);
+    NAVD_EQ(mag.modbus.full_scale_V), NAVD_EQ(mag.modbus.scale_nT_per_V);
+    NAVD_EQ(mag.modbus.offset_nT), NAVD_EQ(mag.can.base_id), NAVD_EQ(mag.can.extended);
+#undef NAVD_EDGE
+#undef NAVD_LINK
+#undef NAVD_EQ
+  }
+
   template <class T>
   void eq(const char* name, const T& a, const T& b) {
     ++fields_;

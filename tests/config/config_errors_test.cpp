@@ -67,6 +67,17 @@ const BadConfig kBadConfigs[] = {
      "\"static\", \"in_motion\", \"auto\""},
     {"syntax_error", "[imu]\nrate_hz = 100\naccel_vrw_mps_per_sqrt_h = 0.05.1\n", 3,
      "imu.accel_vrw_mps_per_sqrt_h", "TOML syntax error"},
+    {"channel_out_of_range", "[imu.device]\ngyro_channel = [0, 1, 16]\n", 2,
+     "imu.device.gyro_channel", "must be between 0 and 15, got 16"},
+    {"scan_order_too_short", "[imu.device]\nscan_order = [0, 1]\n", 2, "imu.device.scan_order",
+     "expected an array of 16 integers, got 2"},
+    {"channel_used_twice", "[states]\n[imu.device]\naccel_channel = [2, 4, 5]\n", 2, "imu.device",
+     "accel_channel[x]: channel 2 is already used by gyro_channel[z]"},
+    {"link_cannot_carry_frames", "[mag.device]\nframes = \"serial\"\nlink = \"can\"\n", 3,
+     "mag.device.link", "\"can\" cannot reach this device"},
+    {"gps_on_modbus", "[gps.device]\nlink = \"modbus_tcp\"\n", 2, "gps.device.link",
+     "use none or serial"},
+    {"pps_on_gps_stream", "[gps.device.pps]\nstream = 1\n", 1, "gps.device", "pps_stream"},
     {"unterminated_header", "[gps]\nmin_sigma_m = 1\n[mag\n", 3, "mag", "TOML syntax error"},
 };
 

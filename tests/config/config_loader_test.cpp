@@ -57,6 +57,83 @@ std::vector<std::string> toml_keys(const std::string& text, bool with_commented)
 
 // Every member different from its default, in SI, as a program (navtool sim)
 // would fill it.
+// Every link member changed; `kind` and the tty path make it a valid link.
+void set_non_default(LinkConfig& l, LinkKind kind, const std::string& path) {
+  l.kind = kind;
+  l.path = path;
+  l.line = {57600, 7, drv::Parity::Even, 2};
+  l.flow = drv::FlowControl::RtsCts;
+  l.host = "10.0.0.7";
+  l.port = 1502;
+  l.unit = 17;
+  l.response_timeout_s = 0.25;
+  l.poll_rate_hz = 80.0;
+  l.interface = "can1";
+}
+
+void set_non_default(EdgeLineConfig& e, int line) {
+  e.enabled = true;
+  e.chip = "gpiochip2";
+  e.line = line;
+}
+
+void set_non_default(DevicesConfig& d) {
+  set_non_default(d.imu_link, LinkKind::ModbusTcp, "/dev/ttyIMU");
+  set_non_default(d.gps_link, LinkKind::Serial, "/dev/ttyGPS");
+  set_non_default(d.mag_link, LinkKind::Can, "/dev/ttyMAG");
+  set_non_default(d.imu_data_ready, 17);
+  set_non_default(d.gps_pps, 18);
+  d.imu_calibration_file = "cal/imu-4711.toml";
+  drv::AdcImuConfig& imu = d.imu;
+  imu.card_stream = 10;
+  imu.can_base_id = 0x200;
+  imu.model = drv::CalibrationModel::Manufacturer;
+  imu.strict_device_id = true;
+  imu.scan_rate_hz = 100.0;
+  imu.full_scale_V = 5.0;
+  imu.channel_period_s = 25e-6;
+  imu.scan_start_offset_s = 1e-5;
+  imu.ring_size = 4;
+  imu.read_latency_s = 0.004;
+  imu.clock_leak_ppm = 50.0;
+  imu.gyro_channel = {3, 4, 5};
+  imu.accel_channel = {0, 1, 2};
+  imu.accel_temp_channel = {12, 13, -1};
+  imu.gyro_temp_channel = {-1, 14, 15};
+  imu.scan_order = {15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
+  imu.data_ready_stream = 13;
+  drv::gps::GpsDecoderConfig& gps = d.gps;
+  gps.gps_stream = 11;
+  gps.protocol = drv::gps::GpsProtocol::Ubx;
+  gps.leap_seconds = 19;
+  gps.latency_s = 0.08;
+  gps.clock_window = 64;
+  gps.default_sigma_h_m = 2.5;
+  gps.default_sigma_up_m = 5.5;
+  gps.default_sigma_v_mps = 0.3;
+  gps.min_fix = GpsFix::Differential;
+  gps.hunt_bauds = {9600, 4800};
+  gps.setup = true;
+  gps.rate_hz = 5.0;
+  gps.ubx_port = 2;
+  gps.novatel_port = "COM2";
+  gps.pps_stream = 14;
+  gps.pps_rising = false;
+  drv::MagDecoderConfig& mag = d.mag;
+  mag.transport = drv::MagTransport::Can;
+  mag.stream = 12;
+  mag.latency_ns = 1'500'000;
+  mag.range_nT = 65000.0;
+  mag.modbus.first_register = 30;
+  mag.modbus.channels = 4;
+  mag.modbus.coding = drv::MagAdcCoding::OffsetBinary;
+  mag.modbus.full_scale_V = 5.0;
+  mag.modbus.scale_nT_per_V = {20000.0, 20000.5, 19999.5};
+  mag.modbus.offset_nT = {10.0, -20.0, 30.5};
+  mag.can.base_id = 0x18ff0010;
+  mag.can.extended = true;
+}
+
 NavdConfig non_default() {
   NavdConfig c;
   FilterConfig& f = c.filter;
@@ -140,6 +217,7 @@ NavdConfig non_default() {
   f.decimal_year = 2027.125;
   c.output.covariance = true;
   c.output.nis_log = "nis.csv";
+  set_non_default(c.devices);
   return c;
 }
 
