@@ -1,7 +1,7 @@
 #include "filter/propagation.h"
 
-#include <algorithm>
-#include <stdexcept>
+#include <cmath>
+#include <initializer_list>
 
 #include "filter/earth.h"
 #include "filter/rotation.h"
@@ -15,21 +15,6 @@ struct CovariancePropagator::NavRows {
   RowBlock3 CJf, CJw;        // C df/dx, C dw/dx (3 x n)
 };
 
-namespace {
-
-// Span [first, first+count) of the columns that any of the blocks occupies.
-void span_of(const StateLayout& L, std::initializer_list<Block> blocks, int& first, int& count) {
-  int lo = kMaxStates, hi = -1;
-  for (Block b : blocks) {
-    if (!L.has(b)) continue;
-    lo = std::min(lo, L.at(b));
-    hi = std::max(hi, L.at(b) + block_size(b));
-  }
-  first = hi < 0 ? 0 : lo;
-  count = hi < 0 ? 0 : hi - lo;
-}
-
-}  // namespace
 
 CovariancePropagator::CovariancePropagator(const FilterConfig& cfg, const StateLayout& L) : L_(L) {
   const int n = L.n();
@@ -57,11 +42,13 @@ CovariancePropagator::CovariancePropagator(const FilterConfig& cfg, const StateL
   for (Block b : {Block::AccelScale, Block::AccelNonorth, Block::GyroScale, Block::GyroMisalign}) set(b, pp);
   set(Block::AccelTemp, imu.temp_process_C_per_sqrts * imu.temp_process_C_per_sqrts);
   set(Block::MagBias, cfg.mag.bias_process_nT_per_sqrts * cfg.mag.bias_process_nT_per_sqrts);
-  span_of(L, {Block::AccelBias, Block::AccelScale, Block::AccelNonorth, Block::AccelTemp}, accel_first_,
-          accel_count_);
-  span_of(L, {Block::GyroBias, Block::GyroScale, Block::GyroMisalign}, gyro_first_, gyro_count_);
-  if (accel_count_ % 3 != 0 || gyro_count_ % 3 != 0)
-    throw std::logic_error("CovariancePropagator: IMU-error column spans must be multiples of 3 wide");
+  const auto chunks = [&](std::initializer_list<Block> blocks, Chunks& c) {
+    for (Block b : blocks)
+      if (L.has(b))
+        for (int k = 0; k < block_size(b); k += 3) c.first[c.count++] = L.at(b) + k;
+  };
+  chunks({Block::AccelBias, Block::AccelScale, Block::AccelNonorth, Block::AccelTemp}, accel_chunks_);
+  chunks({Block::GyroBias, Block::GyroScale, Block::GyroMisalign}, gyro_chunks_);
 }
 
 void CovariancePropagator::nav_rows(NavRows& R, const FilterState& x, const Eigen::Vector3d& f,
@@ -70,11 +57,16 @@ void CovariancePropagator::nav_rows(NavRows& R, const FilterState& x, const Eige
   R.G = earth::gravity_gradient_e(x.nav.r_e_m);
   R.Om = skew(earth::omega_ie_e());
   R.Fvpsi = -skew(C * f);
+  // C J on the non-zero chunks of J alone.
+  const auto rotate = [&](const RowBlock3& J, const Chunks& ch, RowBlock3& CJ) {
+    CJ.setZero(3, L_.n());
+    for (int i = 0; i < ch.count; ++i) CJ.middleCols<3>(ch.first[i]) = C * J.middleCols<3>(ch.first[i]);
+  };
   RowBlock3 J;
   imu.accel_jacobian(x, f, J);
-  R.CJf.noalias() = C.lazyProduct(J);
+  rotate(J, accel_chunks_, R.CJf);
   imu.gyro_jacobian(x, w, J);
-  R.CJw.noalias() = C.lazyProduct(J);
+  rotate(J, gyro_chunks_, R.CJw);
 }
 
 StateVector CovariancePropagator::process_noise(double dt) const {
@@ -97,15 +89,18 @@ void CovariancePropagator::nav_rows_times(const NavRows& R, const A& a, double d
             R.Fvpsi.lazyProduct(a.template middleRows<3>(6)));
   out.template middleRows<3>(6) =
       a.template middleRows<3>(6) - dt * R.Om.lazyProduct(a.template middleRows<3>(6));
-  // The sensor columns in fixed 3-wide chunks (every sensor block but the
-  // last, gps_dt, is 3 or 6 wide): a run-time inner dimension would make
-  // each coefficient a loop of its own.
-  for (int c = accel_first_; c < accel_first_ + accel_count_; c += 3)
+  // The sensor columns in fixed 3-wide chunks, the non-zero ones alone: a
+  // run-time inner dimension would make each coefficient a loop of its own.
+  for (int i = 0; i < accel_chunks_.count; ++i) {
+    const int c = accel_chunks_.first[i];
     out.template middleRows<3>(3) +=
         dt * R.CJf.template middleCols<3>(c).lazyProduct(a.template middleRows<3>(c));
-  for (int c = gyro_first_; c < gyro_first_ + gyro_count_; c += 3)
+  }
+  for (int i = 0; i < gyro_chunks_.count; ++i) {
+    const int c = gyro_chunks_.first[i];
     out.template middleRows<3>(6) +=
         dt * R.CJw.template middleCols<3>(c).lazyProduct(a.template middleRows<3>(c));
+  }
 }
 
 void CovariancePropagator::propagate(StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f,
@@ -145,17 +140,22 @@ Eigen::Matrix<double, 9, 9> CovariancePropagator::propagate_nav(const StateMatri
   NavRowBlock T(9, L_.n());  // the navigation rows of Phi P
   nav_rows_times(R, P, dt, T);
   // Pn = T Phi^T, by columns: T's fixed 9 x 3 blocks keep the products vectorized.
-  const int a0 = accel_first_, na = accel_count_, g0 = gyro_first_, ng = gyro_count_;
   Eigen::Matrix<double, 9, 9> Pn;
   Pn.middleCols<3>(0) = T.middleCols<3>(0) + dt * T.middleCols<3>(3);
-  Pn.middleCols<3>(3) =
-      T.middleCols<3>(3) +
-      dt * (T.middleCols<3>(0) * R.G.transpose() - 2.0 * T.middleCols<3>(3) * R.Om.transpose() +
-            T.middleCols<3>(6) * R.Fvpsi.transpose() +
-            T.middleCols(a0, na).lazyProduct(R.CJf.middleCols(a0, na).transpose()));
-  Pn.middleCols<3>(6) =
-      T.middleCols<3>(6) + dt * (-T.middleCols<3>(6) * R.Om.transpose() +
-                                 T.middleCols(g0, ng).lazyProduct(R.CJw.middleCols(g0, ng).transpose()));
+  Eigen::Matrix<double, 9, 3> Tf = T.middleCols<3>(0) * R.G.transpose() -
+                                   2.0 * T.middleCols<3>(3) * R.Om.transpose() +
+                                   T.middleCols<3>(6) * R.Fvpsi.transpose();
+  for (int i = 0; i < accel_chunks_.count; ++i) {
+    const int c = accel_chunks_.first[i];
+    Tf.noalias() += T.middleCols<3>(c) * R.CJf.middleCols<3>(c).transpose();
+  }
+  Pn.middleCols<3>(3) = T.middleCols<3>(3) + dt * Tf;
+  Eigen::Matrix<double, 9, 3> Tw = -T.middleCols<3>(6) * R.Om.transpose();
+  for (int i = 0; i < gyro_chunks_.count; ++i) {
+    const int c = gyro_chunks_.first[i];
+    Tw.noalias() += T.middleCols<3>(c) * R.CJw.middleCols<3>(c).transpose();
+  }
+  Pn.middleCols<3>(6) = T.middleCols<3>(6) + dt * Tw;
   Pn.diagonal() += process_noise(dt).head<9>();
   return Pn;
 }

@@ -12,6 +12,8 @@
 // diagonal, so Phi P Phi^T is formed block-wise: O(9 n^2) instead of O(n^3).
 #pragma once
 
+#include <array>
+
 #include "filter/imu_correction.h"
 
 namespace navd {
@@ -51,8 +53,14 @@ class CovariancePropagator {
   StateVector q_psd_;  // white-noise power spectral density per state
   StateVector tau_inv_;  // 1/tau of Gauss-Markov states, else 0
   StateVector gm_var_;   // steady-state variance of Gauss-Markov states
-  int accel_first_ = 0, accel_count_ = 0;  // column span of the accelerometer-error states
-  int gyro_first_ = 0, gyro_count_ = 0;    // column span of the gyro-error states
+  // First columns of the 3-wide chunks of the accelerometer- and gyro-error
+  // states (every one of those blocks is 3 or 6 wide): the only columns where
+  // d(df)/dx and d(dw)/dx are not zero.
+  struct Chunks {
+    std::array<int, kMaxStates / 3> first{};
+    int count = 0;
+  };
+  Chunks accel_chunks_, gyro_chunks_;
 };
 
 }  // namespace navd
