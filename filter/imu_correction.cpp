@@ -9,9 +9,13 @@ Eigen::Matrix3d inverse_of(const Eigen::Matrix3d& M) {
   return M == Eigen::Matrix3d::Identity() ? Eigen::Matrix3d::Identity() : Eigen::Matrix3d(M.inverse());
 }
 
-// M^-1 v, exactly v when M is the identity.
-Eigen::Vector3d solve(const Eigen::Matrix3d& M, const Eigen::Vector3d& v) {
-  return M == Eigen::Matrix3d::Identity() ? v : Eigen::Vector3d(M.inverse() * v);
+// The parameters of M = I + diag(s) + off-diagonal terms o are all zero:
+// then M is exactly the identity (and where tiny ones still round M to it,
+// M.inverse() is exactly the identity too), so M^-1 v is v. Testing the
+// parameters costs less than forming and comparing M on every sample.
+template <typename Off>
+bool zero_params(const Eigen::Vector3d& s, const Off& o) {
+  return (s.array() == 0.0).all() && (o.array() == 0.0).all();
 }
 
 }  // namespace
@@ -24,8 +28,10 @@ void ImuCorrector::correct(const FilterState& x, const ImuSample& s, double dt_s
   const double k = s.increments ? dt_s : 1.0;
   Eigen::Vector3d b_a = x.imu.b_a_mps2;
   if (thermal_in_filter_) b_a += thermal_.bias(x.temp_a_C);
-  f_out = solve(accel_matrix(x.imu.s_a, x.imu.n_a), s.f_b_mps2 - k * b_a);
-  w_out = solve(gyro_matrix(x.imu.s_g, x.imu.a_g), s.w_ib_b_radps - k * x.imu.b_g_radps);
+  f_out = s.f_b_mps2 - k * b_a;
+  if (!zero_params(x.imu.s_a, x.imu.n_a)) f_out = accel_matrix(x.imu.s_a, x.imu.n_a).inverse() * f_out;
+  w_out = s.w_ib_b_radps - k * x.imu.b_g_radps;
+  if (!zero_params(x.imu.s_g, x.imu.a_g)) w_out = gyro_matrix(x.imu.s_g, x.imu.a_g).inverse() * w_out;
 }
 
 void ImuCorrector::accel_jacobian(const FilterState& x, const Eigen::Vector3d& f, RowBlock3& J) const {
