@@ -3,7 +3,6 @@
 // serial chunks (GGA + RMC + GST), 50 magnetometer ASCII frames. Bytes are
 // file bytes; items are records.
 #include <benchmark/benchmark.h>
-
 #include <unistd.h>
 
 #include <cstdio>
@@ -33,7 +32,8 @@ std::vector<Rec> one_second() {
       "$GPGST,123519.00,0.006,0.023,0.020,273.6,0.023,0.020,0.031*6A\r\n";
   const std::string mag = "$MAG,+18234.5,-1023.7,+44120.9*5C\r\n";
   std::vector<std::uint16_t> regs(120);
-  for (std::size_t i = 0; i < regs.size(); ++i) regs[i] = static_cast<std::uint16_t>(30000 + 97 * i);
+  for (std::size_t i = 0; i < regs.size(); ++i)
+    regs[i] = static_cast<std::uint16_t>(30000 + 97 * i);
   std::vector<Rec> v;
   for (int k = 0; k < 200; ++k) {
     Rec r{drv::RecordKind::ModbusRegisters, 0, k * 5'000'000LL, {}};
@@ -56,7 +56,8 @@ std::size_t file_bytes(const std::vector<Rec>& sec) {
 }
 
 void write_second(nl::NavlogWriter& w, const std::vector<Rec>& sec, std::int64_t t0_ns) {
-  for (const Rec& r : sec) w.record({r.stream, r.kind, t0_ns + r.dt_ns, r.bytes.data(), r.bytes.size()});
+  for (const Rec& r : sec)
+    w.record({r.stream, r.kind, t0_ns + r.dt_ns, r.bytes.data(), r.bytes.size()});
 }
 
 nl::Header header() {
@@ -93,8 +94,8 @@ void read_bench(benchmark::State& state, bool from_file) {
   }
   std::uint64_t records = 0, total = 0;
   for (auto _ : state) {
-    nl::NavlogReader rd =
-        from_file ? nl::NavlogReader::open(path) : nl::NavlogReader::from_memory(bytes.data(), bytes.size());
+    nl::NavlogReader rd = from_file ? nl::NavlogReader::open(path)
+                                    : nl::NavlogReader::from_memory(bytes.data(), bytes.size());
     std::uint64_t sum = 0;
     for (drv::RawRecord r; rd.next(r);) sum += r.size;
     benchmark::DoNotOptimize(sum);

@@ -10,7 +10,9 @@ namespace {
 constexpr std::size_t kFixedBytes = 28;  // magic .. creator length
 constexpr std::size_t kCrcBytes = 4;
 
-std::uint16_t get16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
+std::uint16_t get16(const std::uint8_t* p) {
+  return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
+}
 std::uint32_t get32(const std::uint8_t* p) {
   return static_cast<std::uint32_t>(get16(p)) | static_cast<std::uint32_t>(get16(p + 2)) << 16;
 }
@@ -82,7 +84,8 @@ HeaderParse parse_block(const std::uint8_t* data, std::size_t size, std::size_t&
 }  // namespace
 
 NavlogError::NavlogError(const std::string& file, std::uint64_t offset, const std::string& why)
-    : std::runtime_error(file + ": offset " + std::to_string(offset) + ": " + why), offset_(offset) {}
+    : std::runtime_error(file + ": offset " + std::to_string(offset) + ": " + why),
+      offset_(offset) {}
 
 void encode_header(const Header& h, std::vector<std::uint8_t>& out) {
   if (h.creator.size() > kMaxCreatorBytes)
@@ -149,7 +152,8 @@ void encode_record_header(const RawRecord& r, std::uint8_t* out) {
   put32(static_cast<std::uint32_t>(r.size), out + 15);
 }
 
-std::uint32_t record_crc(const std::uint8_t* header, const std::uint8_t* payload, std::size_t size) {
+std::uint32_t record_crc(const std::uint8_t* header, const std::uint8_t* payload,
+                         std::size_t size) {
   return crc(crc(0, header, kRecordHeaderBytes), payload, size);
 }
 
@@ -186,10 +190,14 @@ RecordStatus check_record(const std::uint8_t* data, std::size_t size, RawRecord&
 
 std::string kind_name(RecordKind k) {
   switch (k) {
-    case RecordKind::SerialBytes: return "serial";
-    case RecordKind::ModbusRegisters: return "modbus";
-    case RecordKind::CanFrame: return "can";
-    case RecordKind::GpioEdge: return "gpio";
+    case RecordKind::SerialBytes:
+      return "serial";
+    case RecordKind::ModbusRegisters:
+      return "modbus";
+    case RecordKind::CanFrame:
+      return "can";
+    case RecordKind::GpioEdge:
+      return "gpio";
   }
   return "kind" + std::to_string(static_cast<int>(k));
 }

@@ -30,12 +30,12 @@ inline constexpr std::size_t kMaxTextBytes = std::size_t{16} << 20;
 inline constexpr std::size_t kMaxCreatorBytes = 1024;
 
 struct Header {
-  std::uint16_t version = kVersion;        // as read: the file's format version
-  std::int64_t created_unix_ns = 0;        // CLOCK_REALTIME when the file was created
-  std::int64_t created_monotonic_ns = 0;   // CLOCK_MONOTONIC at the same instant
-  std::string creator;                     // program and version, e.g. "navtool sim 0.1.0"
-  std::string config_toml;                 // the navd config (devices and channels)
-  std::string calibration_toml;            // the calibration file in force
+  std::uint16_t version = kVersion;       // as read: the file's format version
+  std::int64_t created_unix_ns = 0;       // CLOCK_REALTIME when the file was created
+  std::int64_t created_monotonic_ns = 0;  // CLOCK_MONOTONIC at the same instant
+  std::string creator;                    // program and version, e.g. "navtool sim 0.1.0"
+  std::string config_toml;                // the navd config (devices and channels)
+  std::string calibration_toml;           // the calibration file in force
 };
 
 /// An unreadable navlog; what() is "FILE: offset N: why".
@@ -55,9 +55,9 @@ void encode_header(const Header& h, std::vector<std::uint8_t>& out);
 
 struct HeaderParse {
   enum Status { Ok, NeedMore, Bad } status = NeedMore;
-  std::size_t size = 0;          // Ok: header bytes; NeedMore: bytes needed to go on
-  std::size_t bad_offset = 0;    // Bad: where, from the start of the file
-  std::string why;               // Bad: what is wrong, for NavlogError
+  std::size_t size = 0;        // Ok: header bytes; NeedMore: bytes needed to go on
+  std::size_t bad_offset = 0;  // Bad: where, from the start of the file
+  std::string why;             // Bad: what is wrong, for NavlogError
 };
 
 /// Parses the header at the start of data[0, size). NeedMore asks for at

@@ -17,7 +17,8 @@ NavlogReader NavlogReader::open(const std::string& path) {
   return NavlogReader(std::make_unique<FileSource>(path), path);
 }
 
-NavlogReader NavlogReader::from_memory(const std::uint8_t* data, std::size_t size, std::string name) {
+NavlogReader NavlogReader::from_memory(const std::uint8_t* data, std::size_t size,
+                                       std::string name) {
   return NavlogReader(std::make_unique<MemorySource>(data, size), std::move(name));
 }
 
@@ -78,7 +79,8 @@ RecordStatus NavlogReader::check_here(RawRecord& r, std::size_t& total) {
 void NavlogReader::skip_to_sync_candidate() {
   consume(1);
   for (std::size_t avail; (avail = fill(1)) > 0;) {
-    const auto* p = static_cast<const std::uint8_t*>(std::memchr(buf_.data() + head_, kSync[0], avail));
+    const auto* p =
+        static_cast<const std::uint8_t*>(std::memchr(buf_.data() + head_, kSync[0], avail));
     if (p != nullptr) {
       consume(static_cast<std::size_t>(p - (buf_.data() + head_)));
       return;

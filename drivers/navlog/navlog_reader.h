@@ -19,9 +19,9 @@ namespace navd::drv::navlog {
 
 /// How the file ended; meaningful once next() has returned false.
 struct TailState {
-  bool torn = false;          // bytes after the last complete record were not a record
-  std::uint64_t offset = 0;   // torn: offset of the torn record (end of the last good one,
-                              // or of the header); clean: the file size
+  bool torn = false;             // bytes after the last complete record were not a record
+  std::uint64_t offset = 0;      // torn: offset of the torn record (end of the last good one,
+                                 // or of the header); clean: the file size
   std::uint64_t bytes_lost = 0;  // torn: bytes from `offset` to the end of the file
 };
 

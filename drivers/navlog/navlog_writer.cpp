@@ -14,7 +14,8 @@ namespace {
 
 int open_or_throw(const std::string& path, int flags) {
   const int fd = ::open(path.c_str(), flags | O_CLOEXEC, 0644);
-  if (fd < 0) throw NavlogError(path, 0, std::string("cannot open for writing: ") + std::strerror(errno));
+  if (fd < 0)
+    throw NavlogError(path, 0, std::string("cannot open for writing: ") + std::strerror(errno));
   return fd;
 }
 
@@ -67,7 +68,8 @@ std::unique_ptr<NavlogWriter> NavlogWriter::append(const std::string& path,
   std::unique_ptr<NavlogWriter> w(new NavlogWriter(path, fd, reader.header(), end, opt));
   w->report_ = report;
   if (report.tail.torn && ::ftruncate(fd, static_cast<off_t>(end)) != 0)
-    throw NavlogError(path, end, std::string("cannot cut off the torn tail: ") + std::strerror(errno));
+    throw NavlogError(path, end,
+                      std::string("cannot cut off the torn tail: ") + std::strerror(errno));
   if (::lseek(fd, static_cast<off_t>(end), SEEK_SET) < 0)
     throw NavlogError(path, end, std::string("cannot seek: ") + std::strerror(errno));
   return w;

@@ -31,10 +31,10 @@ struct WriterOptions {
 
 /// What append() found in the existing file.
 struct AppendReport {
-  std::uint64_t records = 0;      // complete records kept
-  ReaderStats stats;              // incl. damaged stretches left in place (readers skip them)
-  TailState tail;                 // tail.torn: the file was cut at tail.offset,
-                                  // tail.bytes_lost bytes removed
+  std::uint64_t records = 0;  // complete records kept
+  ReaderStats stats;          // incl. damaged stretches left in place (readers skip them)
+  TailState tail;             // tail.torn: the file was cut at tail.offset,
+                              // tail.bytes_lost bytes removed
 };
 
 class NavlogWriter final : public RecordSink {

@@ -4,7 +4,6 @@
 // edges at 200 Hz.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -49,7 +48,8 @@ std::vector<std::string> lines(const std::string& s) {
 
 constexpr std::int64_t kT0 = 5'000'000'000;  // first record, monotonic ns
 constexpr std::int64_t kMs = 1'000'000;
-const char* const kNmea = "$GPGGA,123519,4807.0380000,N,01131.0000000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n";
+const char* const kNmea =
+    "$GPGGA,123519,4807.0380000,N,01131.0000000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n";
 
 // Two seconds, in time order.
 std::vector<OwnedRecord> drive() {
@@ -80,18 +80,22 @@ TEST_F(NavlogCli, InfoPrintsHeaderStreamsAndTail) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("navlog version 1"));
   EXPECT_THAT(r.output, HasSubstr("by \"navlog test\""));
-  EXPECT_THAT(r.output, HasSubstr("config: " + std::to_string(test_header().config_toml.size()) +
-                                  " bytes, calibration: " +
-                                  std::to_string(test_header().calibration_toml.size()) + " bytes"));
+  EXPECT_THAT(r.output,
+              HasSubstr("config: " + std::to_string(test_header().config_toml.size()) +
+                        " bytes, calibration: " +
+                        std::to_string(test_header().calibration_toml.size()) + " bytes"));
   // stream kind records bytes first_s last_s rate_Hz
-  const std::regex imu(R"(\n\s+0\s+modbus\s+400\s+97600\s+5\.001000000\s+6\.996000000\s+200\.000\n)");
+  const std::regex imu(
+      R"(\n\s+0\s+modbus\s+400\s+97600\s+5\.001000000\s+6\.996000000\s+200\.000\n)");
   const std::regex gps("\\n\\s+1\\s+serial\\s+20\\s+" + std::to_string(20 * std::strlen(kNmea)) +
                        R"(\s+5\.003000000\s+6\.903000000\s+10\.000\n)");
   const std::regex mag(R"(\n\s+2\s+can\s+100\s+1400\s+5\.002000000\s+6\.982000000\s+50\.000\n)");
   const std::regex drdy(R"(\n\s+3\s+gpio\s+400\s+2000\s+5\.000000000\s+6\.995000000\s+200\.000\n)");
-  for (const auto* re : {&imu, &gps, &mag, &drdy}) EXPECT_TRUE(std::regex_search(r.output, *re)) << r.output;
+  for (const auto* re : {&imu, &gps, &mag, &drdy})
+    EXPECT_TRUE(std::regex_search(r.output, *re)) << r.output;
   EXPECT_THAT(r.output, HasSubstr("records: 920, damaged: 0 stretches (0 bytes)"));
-  EXPECT_THAT(r.output, HasSubstr("tail: clean (" + std::to_string(std::filesystem::file_size(path_)) + " bytes)"));
+  EXPECT_THAT(r.output, HasSubstr("tail: clean (" +
+                                  std::to_string(std::filesystem::file_size(path_)) + " bytes)"));
 }
 
 TEST_F(NavlogCli, InfoSaysWhereTheTailWasTorn) {
@@ -102,8 +106,9 @@ TEST_F(NavlogCli, InfoSaysWhereTheTailWasTorn) {
   const Result r = navtool("log info " + path_);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("records: 919,"));
-  EXPECT_THAT(r.output, HasSubstr("tail: torn at offset " + std::to_string(ends[ends.size() - 2]) + ", " +
-                                  std::to_string(bytes.size() - ends[ends.size() - 2]) + " bytes lost"));
+  EXPECT_THAT(r.output,
+              HasSubstr("tail: torn at offset " + std::to_string(ends[ends.size() - 2]) + ", " +
+                        std::to_string(bytes.size() - ends[ends.size() - 2]) + " bytes lost"));
 }
 
 TEST_F(NavlogCli, DumpDecodesEveryKind) {
@@ -112,10 +117,17 @@ TEST_F(NavlogCli, DumpDecodesEveryKind) {
   const auto l = lines(r.output);
   ASSERT_EQ(l.size(), 5u) << r.output;
   EXPECT_EQ(l[0], "5.000000000 +0.000000 stream=3 gpio len=5 line=17 rising");
-  EXPECT_THAT(l[1], HasSubstr("5.001000000 +0.001000 stream=0 modbus len=244 fn=4 unit=1 addr=2 n=120: 0 257 514 "));
-  EXPECT_EQ(l[2], "5.002000000 +0.002000 stream=2 can len=14 id=0x321 std dlc=8 flags=0x00: a0 a1 a2 a3 a4 a5 a6 a7");
-  EXPECT_EQ(l[3], "5.003000000 +0.003000 stream=1 serial len=" + std::to_string(std::strlen(kNmea)) + " \"" +
-                      "$GPGGA,123519,4807.0380000,N,01131.0000000,E,1,08,0.9,545.4,M,46.9,M,,*47\\r\\n\"");
+  EXPECT_THAT(
+      l[1],
+      HasSubstr(
+          "5.001000000 +0.001000 stream=0 modbus len=244 fn=4 unit=1 addr=2 n=120: 0 257 514 "));
+  EXPECT_EQ(l[2],
+            "5.002000000 +0.002000 stream=2 can len=14 id=0x321 std dlc=8 flags=0x00: a0 a1 a2 a3 "
+            "a4 a5 a6 a7");
+  EXPECT_EQ(
+      l[3],
+      "5.003000000 +0.003000 stream=1 serial len=" + std::to_string(std::strlen(kNmea)) + " \"" +
+          "$GPGGA,123519,4807.0380000,N,01131.0000000,E,1,08,0.9,545.4,M,46.9,M,,*47\\r\\n\"");
 }
 
 TEST_F(NavlogCli, DumpOneStreamInHex) {
@@ -123,7 +135,8 @@ TEST_F(NavlogCli, DumpOneStreamInHex) {
   ASSERT_EQ(r.status, 0) << r.output;
   const auto l = lines(r.output);
   ASSERT_EQ(l.size(), 100u);
-  for (const auto& line : l) EXPECT_THAT(line, HasSubstr("stream=2 can len=14 21 03 00 00 08 00 a0 a1"));
+  for (const auto& line : l)
+    EXPECT_THAT(line, HasSubstr("stream=2 can len=14 21 03 00 00 08 00 a0 a1"));
 }
 
 TEST_F(NavlogCli, DumpPrintsTheHeaderTexts) {
@@ -151,14 +164,16 @@ TEST_F(NavlogCli, DumpReportsDamageWithItsOffset) {
 // data-ready edges fall exactly on both bounds.
 TEST_F(NavlogCli, CutByTimeAndStream) {
   const std::string out = dir_.file("cut.navlog");
-  const Result r = navtool("log cut " + path_ + " --out " + out + " --from-s 0.5 --to-s 1.25 --stream 0,1,3");
+  const Result r =
+      navtool("log cut " + path_ + " --out " + out + " --from-s 0.5 --to-s 1.25 --stream 0,1,3");
   ASSERT_EQ(r.status, 0) << r.output;
   std::vector<OwnedRecord> expected;
   for (const OwnedRecord& rec : records_) {
     const std::int64_t rel = rec.t_ns - kT0;
     if (rel >= 500 * kMs && rel < 1250 * kMs && rec.stream != 2) expected.push_back(rec);
   }
-  EXPECT_THAT(r.output, HasSubstr(out + ": " + std::to_string(expected.size()) + " of 920 records"));
+  EXPECT_THAT(r.output,
+              HasSubstr(out + ": " + std::to_string(expected.size()) + " of 920 records"));
   nl::NavlogReader rd = nl::NavlogReader::open(out);
   EXPECT_EQ(read_all(rd), expected);
   EXPECT_EQ(rd.header().config_toml, test_header().config_toml);

@@ -2,10 +2,11 @@
 // a file cut at every byte offset gives back exactly the records that were
 // complete and says where it was torn; a damaged record costs only itself;
 // a bad header is a clear error naming the file and the offset.
+#include "drivers/navlog/navlog_format.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "drivers/navlog/navlog_format.h"
 #include "drivers/navlog/navlog_reader.h"
 #include "tests/navlog/navlog_test_util.h"
 
@@ -40,8 +41,8 @@ TEST(NavlogFormat, EveryKindRoundTripsExactly) {
 }
 
 TEST(NavlogFormat, PayloadViewsWorkOnRecordsReadBack) {
-  const std::vector<OwnedRecord> records = {modbus(0, 1, 120, 7), can(2, 2, 0x80000000u | 0x1abcdef, 8),
-                                            gpio(3, 3, 17, false)};
+  const std::vector<OwnedRecord> records = {
+      modbus(0, 1, 120, 7), can(2, 2, 0x80000000u | 0x1abcdef, 8), gpio(3, 3, 17, false)};
   const auto bytes = encode_file(test_header(), records);
   nl::NavlogReader rd = reader_of(bytes);
   drv::RawRecord r;
@@ -130,23 +131,23 @@ TEST(NavlogFormat, AFlippedBitInAMiddleRecordLosesOnlyThatRecord) {
   std::vector<std::size_t> ends;
   const auto full = encode_file(test_header(), records, &ends);
   for (const std::size_t victim : {1, 3}) {
-  const std::size_t begin = ends[victim - 1], end = ends[victim];
-  auto expected = records;
-  expected.erase(expected.begin() + static_cast<long>(victim));
-  for (std::size_t at = begin; at < end; ++at) {
-    for (int bit = 0; bit < 8; ++bit) {
-      SCOPED_TRACE("byte " + std::to_string(at) + " bit " + std::to_string(bit));
-      auto bytes = full;
-      bytes[at] ^= static_cast<std::uint8_t>(1u << bit);
-      nl::NavlogReader rd = reader_of(bytes);
-      ASSERT_EQ(read_all(rd), expected);
-      EXPECT_EQ(rd.stats().bad_regions, 1u);
-      EXPECT_EQ(rd.stats().bytes_skipped, end - begin);
-      ASSERT_EQ(rd.bad_regions().size(), 1u);
-      EXPECT_EQ(rd.bad_regions()[0].offset, begin);
-      EXPECT_FALSE(rd.tail().torn);
+    const std::size_t begin = ends[victim - 1], end = ends[victim];
+    auto expected = records;
+    expected.erase(expected.begin() + static_cast<long>(victim));
+    for (std::size_t at = begin; at < end; ++at) {
+      for (int bit = 0; bit < 8; ++bit) {
+        SCOPED_TRACE("byte " + std::to_string(at) + " bit " + std::to_string(bit));
+        auto bytes = full;
+        bytes[at] ^= static_cast<std::uint8_t>(1u << bit);
+        nl::NavlogReader rd = reader_of(bytes);
+        ASSERT_EQ(read_all(rd), expected);
+        EXPECT_EQ(rd.stats().bad_regions, 1u);
+        EXPECT_EQ(rd.stats().bytes_skipped, end - begin);
+        ASSERT_EQ(rd.bad_regions().size(), 1u);
+        EXPECT_EQ(rd.bad_regions()[0].offset, begin);
+        EXPECT_FALSE(rd.tail().torn);
+      }
     }
-  }
   }
 }
 
@@ -169,7 +170,8 @@ TEST(NavlogFormat, GarbageBetweenRecordsIsSkippedAndCounted) {
   const auto records = every_kind();
   std::vector<std::size_t> ends;
   auto bytes = encode_file(test_header(), records, &ends);
-  const std::vector<std::uint8_t> junk = {0xEB, 0x90, 0x4E, 0x4C, 0x01, 0x00, 0x09, 0xEB, 0xEB, 0x90, 0x00};
+  const std::vector<std::uint8_t> junk = {0xEB, 0x90, 0x4E, 0x4C, 0x01, 0x00,
+                                          0x09, 0xEB, 0xEB, 0x90, 0x00};
   bytes.insert(bytes.begin() + static_cast<long>(ends[4]), junk.begin(), junk.end());
   nl::NavlogReader rd = reader_of(bytes);
   EXPECT_EQ(read_all(rd), records);

@@ -22,10 +22,12 @@ OwnedRecord own(const drv::RawRecord& r) {
 }
 
 OwnedRecord serial(std::uint16_t stream, std::int64_t t_ns, const std::string& text) {
-  return {stream, RecordKind::SerialBytes, t_ns, std::vector<std::uint8_t>(text.begin(), text.end())};
+  return {stream, RecordKind::SerialBytes, t_ns,
+          std::vector<std::uint8_t>(text.begin(), text.end())};
 }
 
-OwnedRecord modbus(std::uint16_t stream, std::int64_t t_ns, std::size_t count, std::uint16_t first) {
+OwnedRecord modbus(std::uint16_t stream, std::int64_t t_ns, std::size_t count,
+                   std::uint16_t first) {
   std::vector<std::uint16_t> regs(count);
   for (std::size_t i = 0; i < count; ++i) regs[i] = static_cast<std::uint16_t>(first + 257 * i);
   OwnedRecord r{stream, RecordKind::ModbusRegisters, t_ns, {}};
@@ -51,7 +53,8 @@ std::vector<OwnedRecord> every_kind() {
   std::string binary;
   for (int c = 0; c < 256; ++c) binary += static_cast<char>(c);
   return {
-      serial(1, 1'000'000'000, "$GPGGA,123519,4807.0380000,N,01131.0000000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n"),
+      serial(1, 1'000'000'000,
+             "$GPGGA,123519,4807.0380000,N,01131.0000000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n"),
       modbus(0, 1'005'000'000, 120, 32768),
       can(2, 1'006'000'000, 0x123, 8),
       gpio(3, 1'007'000'000, 17, true),
@@ -110,7 +113,8 @@ std::vector<std::uint8_t> read_bytes(const std::string& path) {
 
 void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace navd::test

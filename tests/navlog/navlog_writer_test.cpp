@@ -1,12 +1,13 @@
 // The navlog writer on real files: what it writes reads back exactly; it
 // appends after the last complete record, cutting off a torn tail and saying
 // so; it buffers by record time and size and writes through on request.
+#include "drivers/navlog/navlog_writer.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "drivers/navlog/navlog_writer.h"
 #include "tests/navlog/navlog_test_util.h"
 
 namespace navd::test {
@@ -173,7 +174,8 @@ TEST(NavlogWriter, ANegativeFlushIntervalIsRefused) {
   TempDir dir;
   nl::WriterOptions opt;
   opt.flush_interval_ms = -1;
-  EXPECT_THROW(nl::NavlogWriter::create(dir.file("a.navlog"), test_header(), opt), std::invalid_argument);
+  EXPECT_THROW(nl::NavlogWriter::create(dir.file("a.navlog"), test_header(), opt),
+               std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir.file("a.navlog")));
 }
 
@@ -182,8 +184,8 @@ TEST(NavlogWriter, RecordsAboveTheBufferBypassIt) {
   const std::string path = dir.file("a.navlog");
   nl::WriterOptions opt;
   opt.buffer_bytes = 4096;
-  const std::vector<OwnedRecord> records = {gpio(3, 1, 1, true), serial(1, 2, std::string(100'000, 'q')),
-                                            gpio(3, 3, 2, false)};
+  const std::vector<OwnedRecord> records = {
+      gpio(3, 1, 1, true), serial(1, 2, std::string(100'000, 'q')), gpio(3, 3, 2, false)};
   write(*nl::NavlogWriter::create(path, test_header(), opt), records);
   EXPECT_EQ(read_file(path), records);
 }

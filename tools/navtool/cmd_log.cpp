@@ -28,7 +28,7 @@ constexpr std::uint32_t kCanEff = 0x80000000u, kCanRtr = 0x40000000u, kCanErr = 
 
 struct Opts {
   std::string file, out;
-  int stream = -1;  // dump: all streams
+  int stream = -1;        // dump: all streams
   std::size_t limit = 0;  // dump: no limit
   bool hex = false, config = false, calibration = false;
   double from_s = -std::numeric_limits<double>::infinity();
@@ -65,11 +65,21 @@ void append_escaped(const std::uint8_t* p, std::size_t n, std::string& s) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t c = p[i];
     switch (c) {
-      case '\r': s += "\\r"; break;
-      case '\n': s += "\\n"; break;
-      case '\t': s += "\\t"; break;
-      case '\\': s += "\\\\"; break;
-      case '"': s += "\\\""; break;
+      case '\r':
+        s += "\\r";
+        break;
+      case '\n':
+        s += "\\n";
+        break;
+      case '\t':
+        s += "\\t";
+        break;
+      case '\\':
+        s += "\\\\";
+        break;
+      case '"':
+        s += "\\\"";
+        break;
       default:
         if (c >= 0x20 && c < 0x7f) {
           s += static_cast<char>(c);
@@ -95,7 +105,8 @@ std::string payload_text(const RawRecord& r, bool hex) {
   if (r.kind == RecordKind::SerialBytes) {
     append_escaped(r.data, r.size, s);
   } else if (const auto m = drv::as_modbus(r)) {
-    std::snprintf(b, sizeof b, "fn=%u unit=%u addr=%u n=%zu:", m->function, m->unit, m->address, m->count);
+    std::snprintf(b, sizeof b, "fn=%u unit=%u addr=%u n=%zu:", m->function, m->unit, m->address,
+                  m->count);
     s += b;
     for (std::size_t i = 0; i < m->count; ++i) s += " " + std::to_string(m->reg(i));
   } else if (const auto c = drv::as_can(r)) {
@@ -250,7 +261,8 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   cut->add_option("--out", o->out, "the new navlog")->required();
   cut->add_option("--from-s", o->from_s, "from this time (s after the first record), inclusive");
   cut->add_option("--to-s", o->to_s, "to this time (s after the first record), exclusive");
-  cut->add_option("--stream", o->streams, "only these stream ids (comma-separated)")->delimiter(',');
+  cut->add_option("--stream", o->streams, "only these stream ids (comma-separated)")
+      ->delimiter(',');
 
   set_action(log, [o, info, dump] {
     if (info->parsed()) return do_info(*o);
