@@ -18,7 +18,7 @@ set_source_files_properties(sim/builtin_scenarios.cpp PROPERTIES OBJECT_DEPENDS 
 file(GLOB NAVPOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.cpp)
 add_library(navpost STATIC ${NAVPOST_SOURCES})
 target_include_directories(navpost PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(navpost PUBLIC navfilter navio navconfig)
+target_link_libraries(navpost PUBLIC navfilter navio navconfig navdrivers)
 
 file(GLOB NAVTOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/navtool/*.cpp)
 add_executable(navtool ${NAVTOOL_SOURCES})

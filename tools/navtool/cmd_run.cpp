@@ -10,6 +10,7 @@
 #include "tools/io/input_format.h"
 #include "tools/io/mag_csv.h"
 #include "tools/navtool/commands.h"
+#include "tools/post/log_inputs.h"
 #include "tools/post/runner.h"
 #include "tools/post/solution_csv.h"
 
@@ -17,7 +18,7 @@ namespace navd::tool {
 namespace {
 
 struct RunArgs {
-  std::string config, imu, gps, mag, out, format = "csv";
+  std::string config, imu, gps, mag, log, out, format = "csv";
   double until_s = std::numeric_limits<double>::infinity();
 };
 
@@ -27,8 +28,10 @@ void print_progress(double f) {
   if (f >= 1.0) std::fputc('\n', stderr);
 }
 
-int run(const RunArgs& a) {
-  const NavdConfig cfg = load_config(a.config);
+// The CSV (or KF-GINS) files.
+post::RunInputs read_files(const RunArgs& a) {
+  if (a.imu.empty() || a.gps.empty())
+    throw CLI::ValidationError("--imu and --gps", "are required without --log");
   const io::InputFormat format = io::parse_input_format(a.format);
   post::RunInputs in;
   auto imu = io::read_imu(a.imu, format);
@@ -41,6 +44,26 @@ int run(const RunArgs& a) {
     in.mag = std::move(mag.data);
     std::cerr << mag.report.summary() << "\n";
   }
+  return in;
+}
+
+// The navlog, through the drivers' decoders; the config defaults to the one
+// recorded in its header.
+post::RunInputs read_log(const RunArgs& a, NavdConfig& cfg) {
+  if (!a.imu.empty() || !a.gps.empty() || !a.mag.empty())
+    throw CLI::ValidationError("--log", "replaces --imu, --gps and --mag");
+  post::LogInputs log = post::read_log_inputs(cfg, a.log);
+  std::cerr << log.summary;
+  for (const std::string& w : log.warnings) std::cerr << "navtool run: " << a.log << ": " << w << "\n";
+  cfg = post::config_for_decoded(cfg, log.calibration);
+  return std::move(log.inputs);
+}
+
+int run(const RunArgs& a) {
+  NavdConfig cfg = !a.config.empty() ? load_config(a.config)
+                   : !a.log.empty()  ? post::config_from_log(a.log)
+                                     : throw CLI::ValidationError("--config", "is required without --log");
+  const post::RunInputs in = a.log.empty() ? read_files(a) : read_log(a, cfg);
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off) {
     if (in.mag.empty())
@@ -49,7 +72,8 @@ int run(const RunArgs& a) {
   }
 
   const StateLayout layout(cfg.filter.states);
-  post::SolutionCsvWriter out(a.out, layout, cfg.output.covariance, "navtool run --config " + a.config);
+  post::SolutionCsvWriter out(a.out, layout, cfg.output.covariance,
+                              "navtool run --config " + (a.config.empty() ? cfg.source : a.config));
   std::unique_ptr<std::ofstream> nis;
   if (!cfg.output.nis_log.empty()) {
     nis = std::make_unique<std::ofstream>(cfg.output.nis_log);
@@ -75,10 +99,11 @@ int run(const RunArgs& a) {
 NAVTOOL_COMMAND([](CLI::App& app) {
   auto* sub = app.add_subcommand("run", "Run the filter forward over recorded files and write solution.csv");
   auto a = std::make_shared<RunArgs>();
-  sub->add_option("--config", a->config, "navd.toml")->required();
-  sub->add_option("--imu", a->imu, "imu.csv (or the KF-GINS IMU file)")->required();
-  sub->add_option("--gps", a->gps, "gps.csv (or the KF-GINS GNSS file)")->required();
+  sub->add_option("--config", a->config, "navd.toml (with --log: default, the one recorded in it)");
+  sub->add_option("--imu", a->imu, "imu.csv (or the KF-GINS IMU file)");
+  sub->add_option("--gps", a->gps, "gps.csv (or the KF-GINS GNSS file)");
   sub->add_option("--mag", a->mag, "mag.csv");
+  sub->add_option("--log", a->log, "raw.navlog: decode the recording instead of CSV files");
   sub->add_option("--out", a->out, "solution.csv to write")->required();
   sub->add_option("--format", a->format, "input format: csv or kf-gins");
   sub->add_option("--until", a->until_s, "ignore inputs after this time (s)");

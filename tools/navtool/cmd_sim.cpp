@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "drivers/gps/gps_epoch.h"
 #include "tools/navtool/commands.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/sim_writer.h"
@@ -18,11 +19,13 @@ struct Opts {
   std::string out;
   double duration_s = 0.0;
   bool perfect = false;
+  std::string gps_protocol;
 };
 
 int do_sim(const Opts& o) {
   navd::sim::Scenario sc = navd::sim::load_scenario(o.scenario);
   if (o.perfect) sc.perfect = true;
+  if (!o.gps_protocol.empty()) sc.raw.gps_protocol = navd::drv::gps::parse_protocol(o.gps_protocol.c_str());
   const navd::sim::Simulation sim = navd::sim::simulate(sc, o.seed, o.duration_s);
   navd::sim::write_simulation(sim, o.out);
   std::cout << navd::sim::summary(sim) << " Files written to " << o.out << ".\n";
@@ -46,5 +49,8 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   sub->add_option("--duration", opts->duration_s, "simulated time in s (default: the scenario's)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--perfect", opts->perfect, "error-free sensors: no biases, noise or distortion");
+  sub->add_option("--gps-protocol", opts->gps_protocol,
+                  "the receiver's protocol in raw.navlog (default: the scenario's [raw])")
+      ->check(CLI::IsMember({"nmea", "ubx", "novatel"}));
   navd::tool::set_action(sub, [opts] { return do_sim(*opts); });
 });

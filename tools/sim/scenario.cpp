@@ -195,6 +195,28 @@ void read_mag(TableReader r, MagLevels& m) {
   r.finish();
 }
 
+void read_raw(TableReader r, RawLevels& w) {
+  try {
+    w.gps_protocol = drv::gps::parse_protocol(
+        r.string("gps_protocol", drv::gps::protocol_name(w.gps_protocol)).c_str());
+    if (w.gps_protocol == drv::gps::GpsProtocol::Auto)
+      throw std::invalid_argument("auto is not a receiver's protocol");
+  } catch (const std::invalid_argument& e) {
+    r.fail(nullptr, "gps_protocol", std::string("must be nmea, ubx or novatel (") + e.what() + ")");
+  }
+  const std::string imu = r.string("imu_transport", w.imu_can ? "can" : "modbus");
+  if (imu != "modbus" && imu != "can") r.fail(nullptr, "imu_transport", "must be modbus or can");
+  w.imu_can = imu == "can";
+  try {
+    w.mag_frames = drv::parse_transport(r.string("mag_frames", "serial"));
+  } catch (const drv::MagConfigError& e) {
+    r.fail(nullptr, "mag_frames", "must be serial, modbus or can");
+  }
+  w.data_ready = r.boolean("data_ready", w.data_ready);
+  w.pps = r.boolean("pps", w.pps);
+  r.finish();
+}
+
 // Reads the [[segment]] list; a target left out keeps the previous segment's.
 std::vector<Segment> read_segments(const toml::node* list, const std::string& source) {
   const toml::array* a = list->as_array();
@@ -256,6 +278,7 @@ Scenario parse(std::string_view text, const std::string& source, bool allow_moti
     read_imu(TableReader(*t, "imu.", source), source, s.imu, s.temperature);
   if (const toml::table* t = r.table("gps")) read_gps(TableReader(*t, "gps.", source), s.gps);
   if (const toml::table* t = r.table("mag")) read_mag(TableReader(*t, "mag.", source), s.mag);
+  if (const toml::table* t = r.table("raw")) read_raw(TableReader(*t, "raw.", source), s.raw);
 
   const std::string motion_ref = r.string("motion", "");
   const toml::node* segments = r.get("segment");

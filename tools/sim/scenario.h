@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "drivers/gps/gps_epoch.h"
+#include "drivers/mag/mag_config.h"
 #include "filter/earth.h"
 
 namespace navd::sim {
@@ -87,6 +89,16 @@ struct MagLevels {
   double model_error_nT = 30.0;  // sigma per axis of the fixed reference-field error
 };
 
+/// How the simulated devices put their data on their transports: the raw
+/// recording DIR/raw.navlog (docs/simulator.md).
+struct RawLevels {
+  drv::gps::GpsProtocol gps_protocol = drv::gps::GpsProtocol::Novatel;  // nmea, ubx, novatel
+  bool imu_can = false;  // the ADC card on CAN instead of Modbus
+  drv::MagTransport mag_frames = drv::MagTransport::Serial;
+  bool data_ready = true;  // the card's scan-start line is recorded
+  bool pps = true;         // the receiver's PPS line is recorded
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -98,6 +110,7 @@ struct Scenario {
   TemperatureLevels temperature;
   GpsLevels gps;
   MagLevels mag;
+  RawLevels raw;
 };
 
 /// Parses scenario TOML text; `source` names it in errors. Throws

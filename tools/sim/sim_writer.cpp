@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "drivers/imu/calibration_file.h"
 #include "filter/earth.h"
 #include "filter/rotation.h"
 #include "tools/io/csv_writer.h"
@@ -12,6 +13,8 @@
 #include "tools/io/mag_csv.h"
 #include "tools/io/nav_csv.h"
 #include "tools/io/nav_table.h"
+#include "tools/sim/raw_writer.h"
+#include "tools/sim/sim_devices.h"
 
 namespace navd::sim {
 namespace {
@@ -83,6 +86,9 @@ void write_simulation(const Simulation& sim, const std::string& dir) {
   io::write_mag_csv(path("mag.csv"), sim.mag, comment);
   io::write_table_csv(path("truth.csv"), truth_table(sim.truth), comment + ": true IMU-centre trajectory");
   write_sensor_truth(path("truth_sensors.csv"), sim.sensor_truth, comment + ": true sensor errors");
+
+  drv::write_calibration_file(sim.imu_calibration, path(kCalibrationFile));
+  write_raw_navlog(sim, path("raw.navlog"));
 
   const std::string toml_path = path("navd.toml");
   std::ofstream toml(toml_path, std::ios::binary);

@@ -1,5 +1,7 @@
 // Writes a Simulation as the files of docs/formats.md: imu.csv, gps.csv,
-// mag.csv, truth.csv, truth_sensors.csv, and navd.toml (docs/config.md).
+// mag.csv, truth.csv, truth_sensors.csv, navd.toml (docs/config.md), the
+// ADC card's calibration.toml (docs/calibration.md) and the same drive as the
+// transports would have recorded it, raw.navlog (docs/navlog.md).
 #pragma once
 
 #include <string>

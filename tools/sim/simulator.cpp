@@ -10,6 +10,7 @@
 #include "tools/sim/gps_model.h"
 #include "tools/sim/imu_model.h"
 #include "tools/sim/mag_model.h"
+#include "tools/sim/sim_devices.h"
 #include "tools/sim/trajectory.h"
 
 namespace navd::sim {
@@ -108,6 +109,9 @@ Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duratio
                scenario.decimal_year, seed);
   sim.mag_model_error_n_nT = mag.model_error_n_nT();
   sim.config = make_config(scenario, imu, mag);
+  sim.config.devices = sim_devices(scenario);
+  sim.config.devices.imu.thermal_in_filter = sim.config.filter.states.accel_temp;
+  sim.imu_calibration = sim_calibration(scenario, imu.thermal());
 
   const std::int64_t end_ns = s_to_ns(sim.duration_s);
   const auto keep_every =

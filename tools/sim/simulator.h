@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "config/config_loader.h"
+#include "drivers/imu/calibration.h"
 #include "filter/imu_error_model.h"
 #include "filter/samples.h"
 #include "filter/strapdown.h"
@@ -37,6 +38,9 @@ struct Simulation {
   // error-free mode, so a filter can run on the data), the true lever arm,
   // magnetometer mounting and calibration, thermal model and date.
   NavdConfig config;
+  // The simulated ADC card's calibration (DIR/calibration.toml), which the
+  // config's [imu.device] names.
+  drv::ImuCalibration imu_calibration;
 };
 
 /// Rate at which Simulation::sensor_truth is kept (the errors change slowly).

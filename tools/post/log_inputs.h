@@ -1,0 +1,41 @@
+// A navlog recording (docs/navlog.md) decoded into the runner's inputs by the
+// same driver decoders the daemon uses, with the config's [*.device]
+// settings: `navtool run --log`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "config/config_loader.h"
+#include "drivers/imu/calibration.h"
+#include "tools/post/runner.h"
+
+namespace navd::post {
+
+struct LogInputs {
+  RunInputs inputs;
+  drv::ImuCalibration calibration;  // the one the IMU was decoded with
+  std::string calibration_source;   // its file, or "<navlog> (header)"
+  std::vector<std::string> warnings;  // for the user: device-ID mismatch, unused streams, damage
+  std::string summary;                // records per stream, decoder counters, the file's tail
+};
+
+/// The config stored in the recording's header (what was in force when it
+/// was recorded). Throws ConfigError or NavlogError naming the file.
+NavdConfig config_from_log(const std::string& navlog_path);
+
+/// Decodes every record. The calibration is the config's
+/// imu.device.calibration_file (relative to the config file's folder) when
+/// set, else the one in the recording's header. Throws NavlogError for an
+/// unreadable file, CalibrationFileError for a bad calibration,
+/// std::invalid_argument when the calibration does not fit the config;
+/// damaged records are skipped and reported, never thrown.
+LogInputs read_log_inputs(const NavdConfig& cfg, const std::string& navlog_path);
+
+/// The config the filter runs with on decoded samples: the IMU decoder has
+/// already removed the calibration's accelerometer thermal bias unless the
+/// filter carries the temperature states, and the filter's thermal model is
+/// the calibration's, so that the bias is removed exactly once.
+NavdConfig config_for_decoded(const NavdConfig& cfg, const drv::ImuCalibration& cal);
+
+}  // namespace navd::post
