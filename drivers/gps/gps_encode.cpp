@@ -227,7 +227,7 @@ void encode_ubx_nav_pvt(const GpsEpoch& e, std::vector<std::uint8_t>& out) {
   for (int i = 0; i < 3; ++i) put_le<std::int32_t>(p, clamp_cast<std::int32_t>(v[i] * 1e3));
   put_le<std::int32_t>(p, clamp_cast<std::int32_t>(v.head<2>().norm() * 1e3));  // gSpeed
   put_le<std::int32_t>(p, clamp_cast<std::int32_t>(course_deg * 1e5));         // headMot
-  put_le<std::uint32_t>(p, acc_mm(e.sigma_v_mps.value_or(-1.0)));                               // sAcc
+  put_le<std::uint32_t>(p, acc_mm(e.sigma_v_mps.value_or(-1.0)));  // sAcc
   put_le<std::uint32_t>(p, 0);                                                   // headAcc
   put_le<std::uint16_t>(p, clamp_cast<std::uint16_t>(e.pdop.value_or(99.99) * 100.0));
   p.resize(kUbxNavPvtLen, 0);  // flags3, reserved, headVeh, magDec, magAcc

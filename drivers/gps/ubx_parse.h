@@ -52,14 +52,6 @@ struct UbxNavPosllh {
   double h_acc_m = 0.0, v_acc_m = 0.0;
 };
 
-/// Class and id of a UBX packet (data[2], data[3]) and its payload length.
-inline std::uint16_t ubx_msg(const std::uint8_t* packet) {
-  return static_cast<std::uint16_t>(packet[2] << 8 | packet[3]);
-}
-constexpr std::uint16_t ubx_msg(std::uint8_t cls, std::uint8_t id) {
-  return static_cast<std::uint16_t>(cls << 8 | id);
-}
-
 /// Each: false when the packet is not that message or its length is wrong.
 bool parse_nav_pvt(const std::uint8_t* packet, std::size_t size, UbxNavPvt& out);
 bool parse_nav_sol(const std::uint8_t* packet, std::size_t size, UbxNavSol& out);

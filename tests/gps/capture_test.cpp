@@ -41,7 +41,9 @@ Result decode(const std::string& args) {
   return r;
 }
 
-std::string data(const std::string& name) { return std::string(NAVD_TEST_DATA_DIR) + "/gps/" + name; }
+std::string data(const std::string& name) {
+  return std::string(NAVD_TEST_DATA_DIR) + "/gps/" + name;
+}
 
 class Capture : public ::testing::TestWithParam<const char*> {};
 
@@ -59,7 +61,9 @@ INSTANTIATE_TEST_SUITE_P(Gps, Capture,
                                            "novatel_bestxyzb.gps", "mixed.bin"),
                          [](const auto& info) {
                            std::string n = info.param;
-                           for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           for (char& c : n) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
                            return n;
                          });
 

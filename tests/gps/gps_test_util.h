@@ -33,9 +33,8 @@ struct Epochs : drv::gps::EpochSink {
 };
 
 /// Decodes a whole capture as `navtool decode` does.
-inline std::vector<drv::gps::GpsEpoch> decode_all(const Bytes& b,
-                                                  drv::gps::GpsProtocol p = drv::gps::GpsProtocol::Auto,
-                                                  int leap_s = 18) {
+inline std::vector<drv::gps::GpsEpoch> decode_all(
+    const Bytes& b, drv::gps::GpsProtocol p = drv::gps::GpsProtocol::Auto, int leap_s = 18) {
   drv::gps::GpsEpochDecoder d(p, leap_s);
   Epochs out;
   d.feed(b.data(), b.size(), 0, out);

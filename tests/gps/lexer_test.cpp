@@ -73,7 +73,8 @@ struct Case {
 
 std::vector<Case> cases() {
   const Bytes P = pvt();
-  const Bytes bad_nmea = nmea_line("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*48");
+  const Bytes bad_nmea =
+      nmea_line("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*48");
   const Bytes too_long = cat({bytes("$GP"), Bytes(250, 'A'), bytes("*00\r\n")});
   return {
       {"clean", cat({N, U, V}), {N, U, V}, 1, 1, 1, 0, 0, 0},

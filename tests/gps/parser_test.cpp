@@ -24,13 +24,14 @@ bool parse(const char* body, NmeaSentence& s) {
 }
 
 TEST(NmeaParser, AnyTalker) {
-  for (const char* body : {"GNGGA,001043.00,4404.14036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,",
-                           "GLGGA,001043.00,4404.14036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,",
-                           "GAGGA,001043.00,4404.14036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,"}) {
+  for (const char* talker : {"GN", "GL", "GA"}) {
+    std::string body =
+        std::string(talker) + "GGA,001043.00,4404.14036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3";
+    body += ",M,,";
     NmeaSentence s;
-    ASSERT_TRUE(parse(body, s)) << body;
+    ASSERT_TRUE(parse(body.c_str(), s)) << body;
     EXPECT_EQ(s.type, NmeaType::Gga);
-    EXPECT_EQ(std::string(s.talker), std::string(body, 2));
+    EXPECT_EQ(std::string(s.talker), talker);
     EXPECT_NEAR(s.lon_rad, -deg(121 + 18.85961 / 60), 1e-13);
   }
 }

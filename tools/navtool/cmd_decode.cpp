@@ -29,7 +29,8 @@ class JsonPrinter : public gps::EpochSink {
     char t[32];
     gps::format_iso8601(gps::gps_ns_to_unix_ns(e.gps_ns, e.leap_s), t);
     line_.clear();
-    add("{\"class\":\"TPV\",\"protocol\":\"%s\",\"time\":\"%s\"", gps::protocol_name(e.protocol), t);
+    add("{\"class\":\"TPV\",\"protocol\":\"%s\",\"time\":\"%s\"",
+        gps::protocol_name(e.protocol), t);
     add(",\"gpsWeek\":%d,\"gpsTow\":%.3f,\"leapSeconds\":%d", gps::gps_week(e.gps_ns),
         1e-9 * static_cast<double>(gps::gps_tow_ns(e.gps_ns)), e.leap_s);
     add(",\"fix\":\"%s\"", gps::fix_name(e.fix));
