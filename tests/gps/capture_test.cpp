@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cstdio>
@@ -28,7 +29,10 @@ std::string slurp(const std::string& path) {
 }
 
 Result decode(const std::string& args) {
-  const std::string err = ::testing::TempDir() + "navtool_decode_stderr.txt";
+  // One file per process and call: ctest runs the cases in parallel.
+  static int calls = 0;
+  const std::string err = ::testing::TempDir() + "navtool_decode_stderr_" +
+                          std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".txt";
   const std::string cmd =
       std::string(NAVD_BINARY_DIR) + "/tools/navtool decode " + args + " 2>" + err;
   Result r;
@@ -38,6 +42,7 @@ Result decode(const std::string& args) {
   const int st = pclose(p);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   r.err = slurp(err);
+  std::remove(err.c_str());
   return r;
 }
 
