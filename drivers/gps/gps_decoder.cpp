@@ -52,7 +52,11 @@ void GpsDecoder::mark_stale(std::int64_t) {
 }
 
 void GpsDecoder::epoch(const GpsEpoch& e) {
-  if (fix_rank(e.fix) < fix_rank(config_.min_fix) || !e.h_m) {
+  if (!e.h_m) {  // RMC without GGA: no height to hand on
+    ++no_height_;
+    return;
+  }
+  if (fix_rank(e.fix) < fix_rank(config_.min_fix)) {
     ++below_min_fix_;
     return;
   }
@@ -86,6 +90,7 @@ void GpsDecoder::visit_counters(const CounterVisitor& v) const {
   v("late_messages", a.late);
   v("nmea_ignored", a.nmea_ignored);
   v("below_min_fix", below_min_fix_);
+  v("epochs_no_height", no_height_);
   const GpsClockCounters& c = clock_.counters();
   v("pps_edges", c.pps_edges);
   v("pps_paired", c.pps_paired);

@@ -41,7 +41,7 @@ class GpsDecoder : public Decoder, private EpochSink {
   GpsEpochDecoder decoder_;
   GpsClock clock_;
   SampleSink* sink_ = nullptr;
-  std::uint64_t seq_ = 0, below_min_fix_ = 0, other_records_ = 0;
+  std::uint64_t seq_ = 0, below_min_fix_ = 0, no_height_ = 0, other_records_ = 0;
   bool stale_ = false;
 };
 
