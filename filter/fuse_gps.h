@@ -45,11 +45,18 @@ class GpsVelocityModel final : public MeasurementModel {
     dt_ = dt_s;
     raw_ = raw;
     a_e_ = a_e_mps2;
+    horizontal_ = false;
+  }
+  /// After set(): fuse the north and east components only (the receiver
+  /// gives no vertical velocity); C_n_e at the antenna.
+  void set_horizontal_only(const Eigen::Matrix3d& C_n_e) {
+    C_h_e_ = C_n_e.transpose().topRows<2>();
+    horizontal_ = true;
   }
   MeasType type() const override { return MeasType::GpsVel; }
-  int dim() const override { return 3; }
+  int dim() const override { return horizontal_ ? 2 : 3; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
-  void noise(int row, MeasMatrix& R) const override { R.block<3, 3>(row, row) = R_; }
+  void noise(int row, MeasMatrix& R) const override;
 
  private:
   StateLayout L_;
@@ -59,6 +66,8 @@ class GpsVelocityModel final : public MeasurementModel {
   double dt_ = 0.0;
   ImuSample raw_;
   Eigen::Vector3d a_e_ = Eigen::Vector3d::Zero();
+  bool horizontal_ = false;
+  Eigen::Matrix<double, 2, 3> C_h_e_ = Eigen::Matrix<double, 2, 3>::Zero();
 };
 
 }  // namespace navd

@@ -84,6 +84,7 @@ Navigator::Navigator(const FilterConfig& cfg, const MagneticReference* mag_ref)
       temp_(L_),
       gate_gps_pos_(chi_square_quantile(cfg.gps.gate_probability, 3)),
       gate_gps_vel_(chi_square_quantile(cfg.gps.gate_probability, 3)),
+      gate_gps_vel_h_(chi_square_quantile(cfg.gps.gate_probability, 2)),
       gate_mag_vec_(chi_square_quantile(cfg.mag.gate_probability, 3)),
       gate_mag_head_(chi_square_quantile(cfg.mag.gate_probability, 1)),
       gate_nhc_(chi_square_quantile(cfg.gps.gate_probability, 2)),
@@ -272,8 +273,9 @@ int Navigator::collect_gps(const ImuSample& s, const MeasurementModel** models, 
   gates[k++] = gate_gps_pos_;
   if (cfg_.gps.fuse_velocity && g.has_velocity) {
     gps_vel_.set(C_n_e * g.v_n_mps, g.sigma_v_mps * g.sigma_v_mps * Eigen::Matrix3d::Identity(), dt, rate, a_e);
+    if (!g.has_vertical_velocity) gps_vel_.set_horizontal_only(C_n_e);
     models[k] = &gps_vel_;
-    gates[k++] = gate_gps_vel_;
+    gates[k++] = g.has_vertical_velocity ? gate_gps_vel_ : gate_gps_vel_h_;
   }
   return k;
 }

@@ -106,7 +106,7 @@ class Navigator {
   ZaruModel zaru_;
   NhcModel nhc_;
   TemperatureModel temp_;
-  double gate_gps_pos_, gate_gps_vel_, gate_mag_vec_, gate_mag_head_, gate_nhc_, gate_zupt_;
+  double gate_gps_pos_, gate_gps_vel_, gate_gps_vel_h_, gate_mag_vec_, gate_mag_head_, gate_nhc_, gate_zupt_;
 
   RingBuffer<ImuSample> imu_buf_;  // not yet processed by the delayed filter
   RingBuffer<GpsSample> gps_buf_;

@@ -33,6 +33,9 @@ struct GpsSample {
   Eigen::Vector3d sigma_r_n_m = Eigen::Vector3d::Ones();  // NED one-sigma
   double sigma_v_mps = 0.1;
   bool has_velocity = true;
+  // False when the receiver gives speed and course only (NMEA): v_n_mps.z()
+  // is then 0 and unknown, and only the horizontal velocity is fused.
+  bool has_vertical_velocity = true;
   GpsFix fix = GpsFix::Single;
 };
 

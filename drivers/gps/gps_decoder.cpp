@@ -16,7 +16,8 @@ GpsSample to_gps_sample(const GpsEpoch& e, std::int64_t t_valid_ns, const GpsDec
   s.lon_rad = e.lon_rad;
   s.h_m = *e.h_m;
   s.v_n_mps = e.v_n_mps();
-  s.has_velocity = e.v_ne_mps && e.v_d_mps;
+  s.has_velocity = e.v_ne_mps.has_value();
+  s.has_vertical_velocity = e.v_d_mps.has_value();
   s.sigma_r_n_m = e.sigma_r_n_m.value_or(Eigen::Vector3d(
       c.default_sigma_h_m, c.default_sigma_h_m, c.default_sigma_up_m));
   s.sigma_v_mps = e.sigma_v_mps.value_or(c.default_sigma_v_mps);

@@ -4,9 +4,9 @@
 // monotonic clock (gps_clock.h); accuracies the protocol does not give come
 // from the config's defaults.
 //
-// GpsSample has no "horizontal velocity only" flag yet: when the protocol
-// gives no vertical velocity (NMEA), has_velocity is false and v_n_mps still
-// holds the horizontal velocity (down component 0).
+// When the protocol gives no vertical velocity (NMEA: speed and course),
+// the sample has the horizontal velocity only (has_vertical_velocity false,
+// down component 0), which the filter fuses as such.
 #pragma once
 
 #include <cstdint>

@@ -301,6 +301,37 @@ TEST(MeasurementJacobian, GpsVelocityWithLeverArmTimeOffsetAndGyroErrors) {
   expect_model_jacobian(m, f.L, f.x, 1e-7);
 }
 
+TEST(MeasurementJacobian, GpsHorizontalVelocityIsTheNorthEastRowsOfTheFull) {
+  ModelFixture f;
+  GpsVelocityModel full(f.L, f.imu), horizontal(f.L, f.imu);
+  ImuSample raw;
+  raw.w_ib_b_radps = Eigen::Vector3d(0.05, -0.08, 0.35);
+  const Geodetic g = earth::ecef_to_geodetic(f.x.nav.r_e_m);
+  const Eigen::Matrix3d C_n_e = earth::C_n_e(g.lat_rad, g.lon_rad);
+  const Eigen::Matrix3d R_e = C_n_e * Eigen::Vector3d(4e-4, 9e-4, 1e-2).asDiagonal() * C_n_e.transpose();
+  for (GpsVelocityModel* m : {&full, &horizontal})
+    m->set(f.x.nav.v_e_mps + Eigen::Vector3d(0.1, 0.05, -0.02), R_e, 0.035, raw,
+           Eigen::Vector3d(1.0, -2.0, 0.5));
+  horizontal.set_horizontal_only(C_n_e);
+  ASSERT_EQ(horizontal.dim(), 2);
+  expect_model_jacobian(horizontal, f.L, f.x, 1e-7);
+
+  MeasVector r3 = MeasVector::Zero(3), r2 = MeasVector::Zero(2);
+  JacobianMatrix H3 = JacobianMatrix::Zero(3, f.L.n()), H2 = JacobianMatrix::Zero(2, f.L.n());
+  full.evaluate(f.x, 0, r3, H3);
+  horizontal.evaluate(f.x, 0, r2, H2);
+  const Eigen::Matrix<double, 2, 3> C_h_e = C_n_e.transpose().topRows<2>();
+  const VectorX r_projected = C_h_e * r3;
+  const MatrixX H_projected = C_h_e * H3;
+  EXPECT_LT((r2 - r_projected).norm(), 1e-12);
+  EXPECT_LT((H2 - H_projected).norm(), 1e-12);
+  MeasMatrix R = MeasMatrix::Zero(2, 2);
+  horizontal.noise(0, R);
+  EXPECT_NEAR(R(0, 0), 4e-4, 1e-15);
+  EXPECT_NEAR(R(1, 1), 9e-4, 1e-15);
+  EXPECT_NEAR(R(0, 1), 0.0, 1e-15);
+}
+
 TEST(MeasurementJacobian, MagVectorWithBias) {
   ModelFixture f;
   MagVectorModel m(f.L);

@@ -109,7 +109,8 @@ TEST(GpsDecoder, NmeaHasHorizontalVelocityOnlyAndDefaultSigmasWithoutGst) {
   // ender: the second and third are handed on at their ZDA.
   ASSERT_EQ(out.v.size(), 3u);
   const GpsSample& s = out.v[0].payload;
-  EXPECT_FALSE(s.has_velocity);
+  EXPECT_TRUE(s.has_velocity);
+  EXPECT_FALSE(s.has_vertical_velocity);
   EXPECT_NEAR(s.v_n_mps.x(), 3.456, 2e-3);
   EXPECT_NEAR(s.v_n_mps.y(), -7.891, 2e-3);
   EXPECT_EQ(s.v_n_mps.z(), 0.0);
