@@ -174,7 +174,7 @@ void visit_schema(V& v, Config& c) {
   v.section("filter", "iterated EKF");
   v.integer("max_iterations", f.max_iterations, 1, 1000000, "IEKF iterations (1 = plain EKF)");
   v.number("convergence_tol", f.convergence_tol, kSI, Range::Positive,
-           "stop iterating when the error-state step is smaller");
+           "stop iterating when no state's step exceeds this many of its prior sigmas");
   v.number("delay_horizon_s", f.delay_horizon_s, kSI, Range::NonNegative,
            "fusion lag behind the newest IMU sample; must exceed the GPS latency");
 

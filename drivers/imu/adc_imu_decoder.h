@@ -99,7 +99,7 @@ class AdcImuDecoder : public Decoder {
 
   std::array<std::int64_t, kEdgeRing> edges_{};
   std::uint64_t edge_count_ = 0;
-  std::int64_t last_edge_used_ns_ = 0;
+  std::int64_t last_edge_used_ns_ = INT64_MIN;  // none yet: an edge at any time pairs
 
   bool have_prev_ = false;
   std::int64_t prev_u_ = 0, prev_t_ns_ = 0, last_valid_ns_ = 0;

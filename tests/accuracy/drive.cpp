@@ -14,18 +14,23 @@ Drive run_drive(const sim::Simulation& sim, const NavdConfig& cfg, double from_s
   inputs.imu = sim.imu;
   if (in.gps) inputs.gps = sim.gps;
   if (in.mag) inputs.mag = sim.mag;
+  return run_inputs(inputs, cfg, sim::truth_table(sim.truth), from_s, in.until_s);
+}
+
+Drive run_inputs(const post::RunInputs& inputs, const NavdConfig& cfg, const io::NavTable& truth,
+                 double from_s, double until_s) {
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off)
     ref = std::make_unique<MagneticReference>(MagneticReference::from_config(cfg.filter));
   post::SolutionTable table(StateLayout(cfg.filter.states), cfg.output.covariance);
   post::RunOptions opt;
-  opt.until_s = in.until_s;
+  opt.until_s = until_s;
   post::RunSinks sinks;
   sinks.solution = [&](const Solution& s) { table.add(s); };
   Drive d;
   d.run = post::run_navigator(cfg, ref.get(), inputs, opt, sinks);
   d.solution = table.table();
-  d.eval = post::evaluate(sim::truth_table(sim.truth), d.solution, from_s);
+  d.eval = post::evaluate(truth, d.solution, from_s);
   return d;
 }
 

@@ -27,6 +27,10 @@ struct Drive {
 /// evaluates the solution from from_s on.
 Drive run_drive(const sim::Simulation& sim, const NavdConfig& cfg, double from_s, const DriveInputs& in = {});
 
+/// The same over given inputs (e.g. decoded from a navlog), against `truth`.
+Drive run_inputs(const post::RunInputs& inputs, const NavdConfig& cfg, const io::NavTable& truth,
+                 double from_s, double until_s = std::numeric_limits<double>::infinity());
+
 /// The true sensor errors closest to t_s.
 const sim::SensorTruth& sensor_truth_at(const sim::Simulation& sim, double t_s);
 
