@@ -266,8 +266,10 @@ void AdcImuDecoder::hand_on(std::int64_t u, const Counts& counts, std::int64_t t
   std::uint32_t flags = 0;
   std::array<double, adc::kChannels> vi = v;
   if (have_prev_ && prev_u_ == u - 1 && skew_) {
-    const double T = static_cast<double>(t - prev_t_ns_);
-    for (int ch = 0; ch < adc::kChannels; ++ch) vi[ch] -= (v[ch] - prev_v_[ch]) * tau_ns_[ch] / T;
+    // Consecutive scans are one card period apart whatever the host clock
+    // model says (a clamped or jittered scan time must not scale the step).
+    for (int ch = 0; ch < adc::kChannels; ++ch)
+      vi[ch] -= (v[ch] - prev_v_[ch]) * tau_ns_[ch] / period_ns_;
     flags |= kInterpolated;
     if (prev_saturated_) flags |= kSaturated;
   }
@@ -278,7 +280,6 @@ void AdcImuDecoder::hand_on(std::int64_t u, const Counts& counts, std::int64_t t
 
   have_prev_ = true;
   prev_u_ = u;
-  prev_t_ns_ = t;
   prev_v_ = v;
   prev_saturated_ = saturated;
   last_valid_ns_ = t;

@@ -102,7 +102,7 @@ class AdcImuDecoder : public Decoder {
   std::int64_t last_edge_used_ns_ = INT64_MIN;  // none yet: an edge at any time pairs
 
   bool have_prev_ = false;
-  std::int64_t prev_u_ = 0, prev_t_ns_ = 0, last_valid_ns_ = 0;
+  std::int64_t prev_u_ = 0, last_valid_ns_ = 0;
   bool prev_saturated_ = false;
   std::array<double, adc::kChannels> prev_v_{};
 

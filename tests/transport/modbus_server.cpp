@@ -73,12 +73,23 @@ void ModbusServer::serve() {
   }
 }
 
+void ModbusServer::set_input(int first, std::vector<std::uint16_t> regs) {
+  const std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_first_ = first;
+  pending_ = std::move(regs);
+}
+
 void ModbusServer::serve_connection() {
   std::uint8_t query[MODBUS_MAX_ADU_LENGTH];
   while (!stop_) {
     const int rc = modbus_receive(ctx_, query);
     if (rc > 0) {
       ++requests_;
+      {
+        const std::lock_guard<std::mutex> lock(pending_mutex_);
+        std::copy(pending_.begin(), pending_.end(), map_->tab_input_registers + pending_first_);
+        pending_.clear();
+      }
       if (!silent_) modbus_reply(ctx_, query, rc, map_);
     } else if (rc < 0 && errno != ETIMEDOUT && errno < MODBUS_ENOBASE) {
       return;  // the client or the line went away

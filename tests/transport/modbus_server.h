@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -37,6 +38,9 @@ class ModbusServer {
   /// Stops serving and closes everything (a TCP client sees its connection reset).
   void stop();
   void set_silent(bool silent) { silent_ = silent; }
+  /// The input registers from `first` on become `regs` before the next reply
+  /// (a device whose data changes between polls).
+  void set_input(int first, std::vector<std::uint16_t> regs);
   int port() const { return cfg_.port; }
   /// Requests received so far (answered or not).
   int requests() const { return requests_; }
@@ -47,6 +51,9 @@ class ModbusServer {
 
   ModbusServerConfig cfg_;
   std::vector<std::uint16_t> input_, holding_;
+  std::mutex pending_mutex_;
+  int pending_first_ = 0;
+  std::vector<std::uint16_t> pending_;
   _modbus* ctx_ = nullptr;
   _modbus_mapping_t* map_ = nullptr;
   int listen_fd_ = -1;
