@@ -89,7 +89,7 @@ void AdcImuDecoder::feed_modbus(const ModbusBlock& b, std::int64_t t_ns, SampleS
     if (age >= config_.ring_size) continue;  // not yet overwritten since power-up or the wrap
     const std::int64_t uj = u_new - age;
     if (have_last_ && uj <= last_) {
-      ++n_.duplicates;
+      ++n_.reread_slots;  // the ring holds K scans: reading it again shows old ones
       continue;
     }
     int k = n++;
@@ -97,6 +97,9 @@ void AdcImuDecoder::feed_modbus(const ModbusBlock& b, std::int64_t t_ns, SampleS
     u[k] = uj;
     slot[k] = base;
   }
+  // A read that brings no new scan is a duplicate: the card was polled faster
+  // than it scans, or the reply was repeated.
+  if (n == 0 && have_last_) ++n_.duplicates;
   for (int k = 0; k < n; ++k) observe_clock(u[k], t_ns);
   Counts counts;
   for (int k = 0; k < n; ++k) {
@@ -297,6 +300,7 @@ void AdcImuDecoder::hand_on(std::int64_t u, const Counts& counts, std::int64_t t
 void AdcImuDecoder::visit_counters(const CounterVisitor& v) const {
   v("scans", n_.scans);
   v("duplicates", n_.duplicates);
+  v("reread_slots", n_.reread_slots);
   v("missed", n_.missed);
   v("restarts", n_.restarts);
   v("bad_records", n_.bad_records);

@@ -57,7 +57,7 @@ class AdcImuDecoder : public Decoder {
  private:
   using Counts = std::array<std::uint16_t, adc::kChannels>;
   struct Counters {
-    std::uint64_t scans = 0, duplicates = 0, missed = 0, restarts = 0, bad_records = 0,
+    std::uint64_t scans = 0, duplicates = 0, reread_slots = 0, missed = 0, restarts = 0, bad_records = 0,
                   bad_slots = 0, incomplete_can_scans = 0, duplicate_can_frames = 0,
                   foreign_can_frames = 0, saturated = 0, edges = 0, edges_unpaired = 0,
                   device_id_mismatches = 0, refused_scans = 0, stale_marks = 0,

@@ -55,8 +55,10 @@ TEST(AdcImuDecoder, RingReadsHandEachScanOnceInOrder) {
   }
   EXPECT_EQ(c.at("scans"), 30u);
   EXPECT_EQ(c.at("missed"), 0u);
-  // 10 reads, read i shows min(3 i, 7) scans of which 3 are new; then again, all old.
-  EXPECT_EQ(c.at("duplicates"), (0u + 3u + 8u * 4u) + (3u + 6u + 8u * 7u));
+  // 10 reads, read i shows min(3 i, 7) scans of which 3 are new; then again,
+  // all old: a duplicate transaction each time.
+  EXPECT_EQ(c.at("duplicates"), 10u);
+  EXPECT_EQ(c.at("reread_slots"), (0u + 3u + 8u * 4u) + (3u + 6u + 8u * 7u));
   EXPECT_EQ(d.device_check(), AdcImuDecoder::DeviceCheck::Match);
 }
 
