@@ -18,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 struct Result {
   int status = -1;
@@ -76,6 +77,33 @@ TEST_F(NavtoolCli, RunAndEvalASimulatedDrive) {
   const Result ev = navtool("eval --truth " + f("truth.csv") + " --solution " + f("solution.csv") + " --from 30 --json");
   ASSERT_EQ(ev.status, 0) << ev.output;
   EXPECT_THAT(ev.output, HasSubstr("\"north_m\""));
+}
+
+TEST_F(NavtoolCli, RunDecodesTheRawRecordingWithTheConfigItCarries) {
+  // No --config: the one recorded in the navlog's header; the calibration too.
+  const Result run = navtool("run --log " + f("raw.navlog") + " --out " + f("solution_log.csv"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("calibration from " + f("raw.navlog") + " (header)"));
+  EXPECT_THAT(run.output, Not(HasSubstr("navtool run: " + f("raw.navlog") + ":"))) << "a warning";
+  // With the config file, its calibration_file next to it is used.
+  const Result cfg = navtool("run --log " + f("raw.navlog") + " --config " + f("navd.toml") +
+                             " --out " + f("solution_log.csv"));
+  ASSERT_EQ(cfg.status, 0) << cfg.output;
+  EXPECT_THAT(cfg.output, HasSubstr("calibration from " + f("calibration.toml")));
+  const Result ev = navtool("eval --truth " + f("truth.csv") + " --solution " + f("solution_log.csv") +
+                            " --from 30 --json");
+  ASSERT_EQ(ev.status, 0) << ev.output;
+  EXPECT_THAT(ev.output, HasSubstr("\"north_m\""));
+}
+
+TEST_F(NavtoolCli, RunLogRefusesCsvInputsAndNamesAMissingFile) {
+  const Result both = navtool("run --log " + f("raw.navlog") + " --imu " + f("imu.csv") + " --out " +
+                              f("x.csv"));
+  EXPECT_NE(both.status, 0);
+  EXPECT_THAT(both.output, HasSubstr("--log"));
+  const Result missing = navtool("run --log " + f("nope.navlog") + " --out " + f("x.csv"));
+  EXPECT_NE(missing.status, 0);
+  EXPECT_THAT(missing.output, HasSubstr("nope.navlog"));
 }
 
 TEST_F(NavtoolCli, BadImuRowsAreSkippedCountedAndNamed) {

@@ -45,7 +45,10 @@ void print_counters(std::ostringstream& s, const char* name, const drv::Decoder&
 
 NavdConfig config_from_log(const std::string& navlog_path) {
   const auto reader = drv::navlog::NavlogReader::open(navlog_path);
-  return parse_config(reader.header().config_toml, navlog_path + " (header)");
+  NavdConfig c = parse_config(reader.header().config_toml, navlog_path + " (header)");
+  // Recorded together: the header's calibration goes with the header's config.
+  c.devices.imu_calibration_file.clear();
+  return c;
 }
 
 LogInputs read_log_inputs(const NavdConfig& cfg, const std::string& navlog_path) {

@@ -21,7 +21,8 @@ struct LogInputs {
 };
 
 /// The config stored in the recording's header (what was in force when it
-/// was recorded). Throws ConfigError or NavlogError naming the file.
+/// was recorded), with its calibration_file cleared so that the header's
+/// calibration goes with it. Throws ConfigError or NavlogError naming the file.
 NavdConfig config_from_log(const std::string& navlog_path);
 
 /// Decodes every record. The calibration is the config's
