@@ -15,7 +15,9 @@ function(navd_add_test name)
     NAVD_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
     NAVD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     NAVD_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name}
+  # NO_PRETTY_VALUES: parameterised tests are named by their generators, not
+  # by the bytes of their parameter.
+  gtest_discover_tests(${name} NO_PRETTY_VALUES
     PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -3,7 +3,7 @@
 # pure frame/event decoding (this kernel has neither).
 navd_add_test(test_transport LABEL unit
   SOURCES backoff_test.cpp serial_port_test.cpp modbus_client_test.cpp can_test.cpp gpio_test.cpp
-          adc_card_driver_test.cpp gps_serial_driver_test.cpp
+          register_devices_test.cpp gps_serial_driver_test.cpp
           modbus_server.cpp socat_pair.cpp
   LIBS navtransport util)
 

@@ -1,9 +1,10 @@
-// The IMU driver end to end over a real transport: a libmodbus TCP server on
-// 127.0.0.1 plays the ADC card, its registers filled by the simulator's
-// encoder as the card's ring advances; ModbusClient -> DecodingSink ->
-// AdcImuDecoder hands on every scan once, in order, with the physical values
-// the encoder was given (within a count), and a silent card marks the stream
-// stale without inventing a sample.
+// The register-mapped devices end to end over a real transport, a libmodbus
+// TCP server on 127.0.0.1 playing the device: the ADC card, its registers
+// filled by the simulator's encoder as the card's ring advances
+// (ModbusClient -> DecodingSink -> AdcImuDecoder hands on every scan once, in
+// order, with the physical values the encoder was given, within a count; a
+// silent card marks the stream stale without inventing a sample), and the
+// analog fluxgate's ADC module.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,8 @@
 #include "drivers/imu/adc_card_poll.h"
 #include "drivers/imu/adc_imu_decoder.h"
 #include "drivers/imu/adc_imu_encoder.h"
+#include "drivers/mag/mag_encode.h"
+#include "drivers/mag/mag_modbus.h"
 #include "drivers/transport/modbus_client.h"
 #include "tests/transport/capture_sink.h"
 #include "tests/transport/modbus_server.h"
@@ -129,6 +132,43 @@ TEST(AdcCardDriver, ModbusTcpRingReadsDecodeEveryScanOnce) {
   ASSERT_EQ(drv::poll_adc_card(client, card, decoder, 2), drv::ReadResult::Ok) << client.last_error();
   ASSERT_GT(out.readings.size(), before) << "no scan after the card came back";
   EXPECT_TRUE(out.readings[before].meta.flags & drv::kStale);
+}
+
+class MagOut : public drv::SampleSink {
+ public:
+  void mag(const drv::MagReading& r) override { readings.push_back(r); }
+  std::vector<drv::MagReading> readings;
+};
+
+TEST(FluxgateModule, ModbusTcpPollsDecodeToNanotesla) {
+  drv::MagDecoderConfig cfg;
+  cfg.transport = drv::MagTransport::Modbus;
+  cfg.modbus.first_register = 10;
+  const std::vector<Eigen::Vector3d> fields = {
+      {18500.0, -250.0, 45000.0}, {-3000.5, 12000.25, -44000.0}, {99000.0, 0.0, -99000.0}};
+  std::vector<std::uint16_t> map(13, 0);
+  ModbusServer server({}, map, {});
+  server.start();
+  drv::ModbusConfig link;
+  link.link = drv::ModbusTcpLink{"127.0.0.1", server.port()};
+  link.stream = cfg.stream;
+  drv::ModbusMagDecoder decoder(cfg);
+  MagOut out;
+  drv::DecodingSink joint(decoder, out);
+  drv::ModbusClient client(link, joint);
+  client.open();
+  for (const Eigen::Vector3d& B : fields) {
+    const auto regs = drv::mag_registers(cfg.modbus, B);
+    server.set_input(cfg.modbus.first_register, {regs[0], regs[1], regs[2]});
+    ASSERT_EQ(drv::poll_registers(client, cfg.modbus.first_register, cfg.modbus.channels, decoder, 0),
+              drv::ReadResult::Ok)
+        << client.last_error();
+  }
+  ASSERT_EQ(out.readings.size(), fields.size());
+  // Half a count: 10000 nT/V over +-10 V in 16 bits.
+  const double half_count_nT = 0.5 * 10000.0 * 10.0 / 32768.0;
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    EXPECT_LE((out.readings[i].payload.B_m_nT - fields[i]).cwiseAbs().maxCoeff(), half_count_nT) << i;
 }
 
 }  // namespace
