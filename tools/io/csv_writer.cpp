@@ -1,5 +1,6 @@
 #include "tools/io/csv_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -52,7 +53,7 @@ CsvWriter::CsvWriter(std::string path, std::vector<ColumnSpec> columns, const st
   }
   file_.reset(std::fopen(path_.c_str(), "wb"));
   if (!file_) throw std::runtime_error("cannot create " + path_ + ": " + std::strerror(errno));
-  buf_.resize(kBufferBytes);
+  buf_.resize(std::max(kBufferBytes, columns_.size() * (kMaxField + 1) + 1));  // a row fits
   std::string head;
   std::size_t start = 0;
   while (start < comment.size()) {
@@ -82,9 +83,11 @@ void CsvWriter::put(const char* s, std::size_t n) {
 }
 
 void CsvWriter::write_row(const double* values) {
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (buf_.size() - used_ < kMaxField + 2) flush();
-    char* p = buf_.data() + used_;
+  // Room for the longest row is made once per row, not per field.
+  const std::size_t n = columns_.size();
+  if (buf_.size() - used_ < n * (kMaxField + 1) + 1) flush();
+  char* p = buf_.data() + used_;
+  for (std::size_t i = 0; i < n; ++i) {
     if (i > 0) *p++ = ',';
     const double v = values[i];
     if (!std::isnan(v)) {
@@ -92,9 +95,9 @@ void CsvWriter::write_row(const double* values) {
       p = c.notation == Notation::Fixed ? format_fixed(p, v, c.precision)
                                         : format_general(p, v, c.precision);
     }
-    used_ = static_cast<std::size_t>(p - buf_.data());
   }
-  buf_[used_++] = '\n';
+  *p++ = '\n';
+  used_ = static_cast<std::size_t>(p - buf_.data());
 }
 
 void CsvWriter::write_row(const std::vector<double>& values) {

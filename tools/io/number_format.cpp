@@ -31,34 +31,61 @@ int count_digits(std::uint64_t q) {
   return t + 1 - (q < kPow10.i[t]);
 }
 
+const char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// One two-byte copy per pair rather than two single-byte ones.
+void put_pair(char* p, unsigned pair) { std::memcpy(p, kPairs + 2 * pair, 2); }
+
+// The 8 digits of x < 10^8, zero-padded, most significant pair first: x / 10^6
+// in 57-bit fixed point gives the first pair, each further pair comes from
+// multiplying the fraction by 100 (no division). The constant is rounded up;
+// its error stays below 10^-3 of a unit over the three steps, so every x < 10^8
+// is exact (checked exhaustively).
+void put_eight(char* p, std::uint32_t x) {
+  constexpr std::uint64_t kScale = ((std::uint64_t{1} << 57) + 999999) / 1000000;
+  constexpr std::uint64_t kMask = (std::uint64_t{1} << 57) - 1;
+  const std::uint64_t y0 = x * kScale;
+  const std::uint64_t y1 = (y0 & kMask) * 100;
+  const std::uint64_t y2 = (y1 & kMask) * 100;
+  const std::uint64_t y3 = (y2 & kMask) * 100;
+  put_pair(p, static_cast<unsigned>(y0 >> 57));
+  put_pair(p + 2, static_cast<unsigned>(y1 >> 57));
+  put_pair(p + 4, static_cast<unsigned>(y2 >> 57));
+  put_pair(p + 6, static_cast<unsigned>(y3 >> 57));
+}
+
 // Writes the non-negative integer q with `decimals` digits after a point.
-// The length is known up front, so the digits go straight to their place,
-// two at a time by constant divisors (multiplications): no temporary, no
-// copy, which is what makes this faster than to_chars.
+// q is written as 8 or 16 zero-padded digits (q < kMaxScaled < 10^16) into
+// a scratch buffer, then its integer and fractional digits are copied out in
+// fixed 16-byte blocks. The blocks also write up to 16 scratch bytes past the
+// end of the text: within the kMaxNumberChars the caller provides.
 char* put_scaled(char* out, std::uint64_t q, int decimals) {
-  static const char kPairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-      "8081828384858687888990919293949596979899";
-  const auto put_pair = [&](char* p, unsigned pair) {
-    p[0] = kPairs[2 * pair];
-    p[1] = kPairs[2 * pair + 1];
-  };
   const int digits = std::max(count_digits(q), decimals + 1);
   char* const end = out + digits + (decimals > 0);
-  char* p = end;
-  if (decimals > 0) {
-    int d = decimals;
-    for (; d >= 2; d -= 2, q /= 100) put_pair(p -= 2, static_cast<unsigned>(q % 100));
-    if (d == 1) {
-      *--p = static_cast<char>('0' + q % 10);
-      q /= 10;
-    }
-    *--p = '.';
+  if (decimals >= 16) {  // "0." and the fraction alone: q < 10^16 <= 10^decimals
+    out[0] = '0';
+    out[1] = '.';
+    std::memset(out + 2, '0', static_cast<std::size_t>(decimals - 16));
+    put_eight(end - 16, static_cast<std::uint32_t>(q / 100000000));
+    put_eight(end - 8, static_cast<std::uint32_t>(q % 100000000));
+    return end;
   }
-  for (; q >= 100; q /= 100) put_pair(p -= 2, static_cast<unsigned>(q % 100));
-  if (q >= 10) put_pair(p - 2, static_cast<unsigned>(q));
-  else p[-1] = static_cast<char>('0' + q);
+  char scratch[32] = {};
+  std::uint64_t low = q;
+  if (digits > 8) {  // the high block only when it is copied out
+    put_eight(scratch, static_cast<std::uint32_t>(q / 100000000));
+    low = q % 100000000;
+  }
+  put_eight(scratch + 8, static_cast<std::uint32_t>(low));
+  const int whole = digits - decimals;
+  std::memcpy(out, scratch + 16 - digits, 16);
+  if (decimals > 0) {
+    out[whole] = '.';
+    std::memcpy(out + whole + 1, scratch + 16 - decimals, 16);
+  }
   return end;
 }
 
@@ -121,9 +148,14 @@ char* format_general(char* out, double v, int digits) {
   out = drop_trailing_zeros(put_scaled(out, q, digits - 1), digits - 1);
   *out++ = 'e';
   *out++ = e < 0 ? '-' : '+';
+  // At least two exponent digits, like printf; |e| <= 308.
   const int ae = std::abs(e);
-  if (ae < 10) *out++ = '0';
-  return std::to_chars(out, out + 4, ae).ptr;
+  if (ae >= 100) {
+    *out++ = static_cast<char>('0' + ae / 100);
+  }
+  *out++ = static_cast<char>('0' + ae / 10 % 10);
+  *out++ = static_cast<char>('0' + ae % 10);
+  return out;
 }
 
 }  // namespace navd::io

@@ -10,7 +10,8 @@
 
 namespace navd::io {
 
-/// Longest output of the functions below, and the buffer size they need.
+/// Longest output of the functions below, and the buffer size they need: they
+/// may write scratch bytes past the end they return, within this size.
 constexpr int kMaxNumberChars = 340;
 
 /// v in fixed notation with `decimals` (0..17) digits after the point, like

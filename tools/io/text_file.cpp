@@ -28,7 +28,12 @@ TextFile::TextFile(std::string path)
   std::size_t n;
   char last = '\n';
   while ((n = std::fread(buf_.data(), 1, buf_.size(), file_.get())) > 0) {
-    line_count_ += static_cast<std::size_t>(std::count(buf_.data(), buf_.data() + n, '\n'));
+    // memchr skips whole lines at a time; std::count looks at every byte.
+    const char* const end = buf_.data() + n;
+    for (const char* p = buf_.data(); (p = static_cast<const char*>(std::memchr(p, '\n', end - p)));
+         ++p) {
+      ++line_count_;
+    }
     last = buf_[n - 1];
   }
   if (last != '\n') ++line_count_;
