@@ -3,8 +3,8 @@
 //
 // 16 channels, 16-bit offset-binary counts: volts = (counts - 32768) * FS / 32768.
 // Modbus input registers: 0-1 serial (u32, high word first), 2 newest scan
-// counter (u16, wraps), then K slots of 17 registers from register 3; slot j
-// holds the scan with counter % K == j as [counter, ch0 .. ch15].
+// counter (u16, wraps), then K slots of 17 registers from register 3, written
+// in turn (scan n since power-up in slot n mod K) as [counter, ch0 .. ch15].
 // CAN: frame i (id base + i, i = 0..5) = u16 counter LE, channels 3i..3i+2 as
 // u16 LE (frame 5: channel 15 and two zero words); id base + 0x10 = u32 serial LE.
 #pragma once

@@ -1,5 +1,7 @@
 #include "drivers/imu/adc_imu_decoder.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -81,15 +83,15 @@ void AdcImuDecoder::feed_modbus(const ModbusBlock& b, std::int64_t t_ns, SampleS
   for (int j = 0; j < config_.ring_size; ++j) {
     const std::size_t base = adc::kRingRegister + adc::kSlotRegisters * j - a;
     const std::uint16_t c = b.reg(base);
-    if (c % config_.ring_size != j) {
-      ++n_.bad_slots;
-      continue;
-    }
     const std::uint16_t age = static_cast<std::uint16_t>(c_new - c);
-    if (age >= config_.ring_size) continue;  // not yet overwritten since power-up or the wrap
+    if (age >= config_.ring_size) continue;  // not yet written since power-up
     const std::int64_t uj = u_new - age;
     if (have_last_ && uj <= last_) {
       ++n_.reread_slots;  // the ring holds K scans: reading it again shows old ones
+      continue;
+    }
+    if (std::find(u.begin(), u.begin() + n, uj) != u.begin() + n) {
+      ++n_.bad_slots;  // one scan in two slots: the card's ring is inconsistent
       continue;
     }
     int k = n++;

@@ -39,18 +39,11 @@ AdcImuEncoder::AdcImuEncoder(const AdcImuConfig& config, const ImuCalibration& c
     throw std::invalid_argument("ADC encoder: latencies and periods must be >= 0");
   image_[adc::kSerialRegister] = static_cast<std::uint16_t>(serial_ >> 16);
   image_[adc::kSerialRegister + 1] = static_cast<std::uint16_t>(serial_);
-  // Power-up slots hold counters at least K older than the first scan, so a
-  // reader sees them outside the ring's window.
-  std::vector<bool> filled(K, false);
-  int n_filled = 0;
-  for (int d = K; n_filled < K; ++d) {
-    const std::uint16_t c = static_cast<std::uint16_t>(options.first_counter - d);
-    const int j = c % K;
-    if (filled[j]) continue;
-    filled[j] = true;
-    ++n_filled;
-    image_[adc::kRingRegister + adc::kSlotRegisters * j] = c;
-  }
+  // Power-up slots hold a counter K older than the first scan, so a reader
+  // sees them outside the ring's window.
+  for (int j = 0; j < K; ++j)
+    image_[adc::kRingRegister + adc::kSlotRegisters * j] =
+        static_cast<std::uint16_t>(options.first_counter - K);
   image_[adc::kNewestRegister] = static_cast<std::uint16_t>(options.first_counter - K);
 }
 
@@ -118,7 +111,9 @@ void AdcImuEncoder::encode_scan(const ImuSample& s0, const ImuSample& s1, Record
     queue(t, config_.data_ready_stream, RecordKind::GpioEdge);
   }
   if (options_.transport == AdcEncoderOptions::Transport::Modbus) {
-    const int slot = adc::kRingRegister + adc::kSlotRegisters * (counter_ % config_.ring_size);
+    // The card writes its slots in turn, whatever the 16-bit counter says.
+    const int slot = adc::kRingRegister +
+                     adc::kSlotRegisters * static_cast<int>(scans_ % config_.ring_size);
     image_[slot] = counter_;
     for (int ch = 0; ch < adc::kChannels; ++ch) image_[slot + 1 + ch] = counts[ch];
     image_[adc::kNewestRegister] = counter_;

@@ -65,6 +65,8 @@ TEST_P(RawPath, SolutionMatchesTheCsvPath) {
   const post::LogInputs log = post::read_log_inputs(cfg, path);
   std::cout << log.summary;
   for (const std::string& w : log.warnings) ADD_FAILURE() << "warning: " << w;
+  for (const char* fault : {"missed=", "restarts=", "bad_", "checksum", "duplicates="})
+    EXPECT_EQ(log.summary.find(fault), std::string::npos) << fault;
   // Every sample comes through, but for the drive's last scan or two when
   // the card's last ring read came before them.
   EXPECT_GE(log.inputs.imu.size() + 2, sim.imu.size());

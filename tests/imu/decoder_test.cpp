@@ -88,19 +88,21 @@ TEST(AdcImuDecoder, MissedScansAreCountedAndTheNextSampleIsStale) {
   EXPECT_EQ(out.list[10].payload.t_ns, kT0 + s_to_ns(14 / 200.0));
 }
 
-TEST(AdcImuDecoder, CounterWrapsAround) {
+TEST(AdcImuDecoder, CounterWrapsAroundWithoutLosingAScan) {
   const AdcImuConfig config = matched();
   AdcEncoderOptions o;
   o.first_counter = 65530;
-  o.scans_per_read = 2;
-  const RecordList r = encode(config, o, 20);
+  // Reads every K - 1 or K scans: the wrap must not overwrite an unread slot.
+  o.scans_per_read = config.ring_size;
+  const RecordList r = encode(config, o, 21);
   AdcImuDecoder d(config, test::test_calibration());
   ImuList out;
   feed(d, r.list, out);
   const auto c = counters(d);
-  EXPECT_EQ(c.at("scans"), 20u);
+  EXPECT_EQ(c.at("scans"), 21u);
   EXPECT_EQ(c.at("missed"), 0u);
   EXPECT_EQ(c.at("restarts"), 0u);
+  EXPECT_EQ(c.at("bad_slots"), 0u);
   for (std::size_t k = 1; k < out.list.size(); ++k)
     EXPECT_EQ(out.list[k].payload.t_ns - out.list[k - 1].payload.t_ns, s_to_ns(0.005)) << k;
 }
