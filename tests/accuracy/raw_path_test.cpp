@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "filter/thermal_model.h"
 #include "tests/accuracy/drive.h"
 #include "tools/post/log_inputs.h"
 #include "tools/sim/raw_writer.h"
@@ -92,6 +93,43 @@ TEST_P(RawPath, SolutionMatchesTheCsvPath) {
 
 INSTANTIATE_TEST_SUITE_P(Protocols, RawPath, testing::ValuesIn(kCases),
                          [](const testing::TestParamInfo<Tolerance>& i) { return i.param.name; });
+
+// The accelerometer thermal bias is in the counts (the sensor's); the decoder
+// removes it when the filter has no temperature states and leaves it to the
+// filter when it has: exactly once either way. Double or no compensation
+// would shift the mean decoded force by the whole bias (over 3e-3 m/s^2
+// here, 30 times the tolerance).
+TEST(RawPath, ThermalBiasIsRemovedExactlyOnce) {
+  const sim::Simulation sim = sim::simulate(sim::load_scenario("thermal"), 1, 300.0);
+  const std::string path = NAVD_BINARY_DIR "/tests/accuracy/raw_thermal.navlog";
+  sim::write_raw_navlog(sim, path);
+  for (const bool states : {true, false}) {
+    NavdConfig cfg = sim.config;
+    cfg.filter.states.accel_temp = states;
+    cfg.devices.imu.thermal_in_filter = states;
+    cfg.devices.imu_calibration_file.clear();
+    const post::LogInputs log = post::read_log_inputs(cfg, path);
+    ASSERT_GT(log.inputs.imu.size(), 50000u);
+    const ThermalModel& model = log.calibration.accel_thermal;
+    ASSERT_GT(model.order, 0);
+    // The last 10 000 samples, warm: the bias there is what a wrong count of
+    // compensations would show.
+    Eigen::Vector3d diff = Eigen::Vector3d::Zero(), bias = Eigen::Vector3d::Zero();
+    const std::size_t n = 10000, first = log.inputs.imu.size() - n;
+    for (std::size_t k = first; k < log.inputs.imu.size(); ++k) {
+      const ImuSample& decoded = log.inputs.imu[k];
+      ImuSample expected = sim.imu[k];
+      ASSERT_EQ(decoded.t_ns, expected.t_ns);
+      bias += model.bias(expected.temp_a_C) / n;
+      if (!states) compensate_thermal(expected, model, 0.0);
+      diff += (decoded.f_b_mps2 - expected.f_b_mps2) / n;
+    }
+    EXPECT_GT(bias.cwiseAbs().maxCoeff(), 3e-3) << "the test needs a warm IMU";
+    EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-4) << (states ? "states on" : "states off") << ": "
+                                                << diff.transpose();
+  }
+  std::filesystem::remove(path);
+}
 
 // A recording cut short by a crash still runs, and says where it was torn.
 TEST(RawPath, TornRecordingDecodesEveryCompleteRecord) {
