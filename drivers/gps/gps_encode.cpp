@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "drivers/gps/gps_bytes.h"
+#include "drivers/byte_order.h"
 #include "drivers/gps/gps_lexer.h"
 #include "drivers/gps/gps_time.h"
 #include "drivers/gps/novatel_parse.h"

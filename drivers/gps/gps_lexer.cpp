@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "drivers/gps/gps_bytes.h"
+#include "drivers/byte_order.h"
 
 namespace navd::drv::gps {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "drivers/gps/gps_bytes.h"
+#include "drivers/byte_order.h"
 #include "drivers/gps/gps_encode.h"
 #include "drivers/gps/ubx_parse.h"
 

@@ -1,6 +1,6 @@
 #include "drivers/gps/novatel_parse.h"
 
-#include "drivers/gps/gps_bytes.h"
+#include "drivers/byte_order.h"
 
 namespace navd::drv::gps {
 

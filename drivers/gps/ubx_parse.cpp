@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "drivers/gps/gps_bytes.h"
+#include "drivers/byte_order.h"
 
 namespace navd::drv::gps {
 namespace {

@@ -2,6 +2,8 @@
 
 #include <linux/can.h>
 
+#include "drivers/byte_order.h"
+
 namespace navd::drv {
 namespace {
 
@@ -12,9 +14,6 @@ const MagDecoderConfig& checked(const MagDecoderConfig& c) {
   return c;
 }
 
-std::uint16_t get_u16(const std::uint8_t* p) {
-  return static_cast<std::uint16_t>(p[0] | p[1] << 8);
-}
 std::int32_t get_i24(const std::uint8_t* p) {
   const std::uint32_t u = p[0] | p[1] << 8 | static_cast<std::uint32_t>(p[2]) << 16;
   return static_cast<std::int32_t>(u ^ 0x800000u) - 0x800000;  // sign-extend bit 23
@@ -54,7 +53,7 @@ void CanMagDecoder::feed(const RawRecord& r, SampleSink& out) {
     return;
   }
   ++frames_;
-  const std::uint16_t seq = get_u16(f->data);
+  const std::uint16_t seq = get_le<std::uint16_t>(f->data);
   if ((have_[0] || have_[1]) && seq != pending_seq_) drop_pending();
   if (have_[part]) {
     ++repeated_frames_;

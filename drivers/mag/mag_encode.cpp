@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "drivers/byte_order.h"
 #include "drivers/mag/mag_ascii.h"
 #include "drivers/mag/mag_can.h"
 #include "drivers/raw_record.h"
@@ -32,10 +33,6 @@ void put_hex4(unsigned v, std::vector<std::uint8_t>& out) {
   for (int s = 12; s >= 0; s -= 4) out.push_back(static_cast<std::uint8_t>(kHex[(v >> s) & 0xF]));
 }
 
-void put_u16(std::uint8_t* p, std::uint16_t v) {
-  p[0] = static_cast<std::uint8_t>(v);
-  p[1] = static_cast<std::uint8_t>(v >> 8);
-}
 void put_i24(std::uint8_t* p, std::int32_t v) {
   const auto u = static_cast<std::uint32_t>(v);
   p[0] = static_cast<std::uint8_t>(u);
@@ -97,12 +94,12 @@ void encode_mag_can(const MagCanLayout& l, const Eigen::Vector3d& B_m_nT, std::u
           ? mag_can::kNoTemperature
           : static_cast<std::int16_t>(round_clip(temp_C / mag_can::kTempLsb_C, -32767, 32767));
   std::uint8_t f0[mag_can::kFrameLength], f1[mag_can::kFrameLength];
-  put_u16(f0, seq);
+  store_le<std::uint16_t>(seq, f0);
   put_i24(f0 + 2, raw[0]);
   put_i24(f0 + 5, raw[1]);
-  put_u16(f1, seq);
+  store_le<std::uint16_t>(seq, f1);
   put_i24(f1 + 2, raw[2]);
-  put_u16(f1 + 5, static_cast<std::uint16_t>(temp));
+  store_le(static_cast<std::uint16_t>(temp), f1 + 5);
   f1[7] = B_m_nT.cwiseAbs().maxCoeff() >= range_nT ? mag_can::kStatusOverRange : 0;
   encode_can(mag_can::can_id(l, 0), f0, mag_can::kFrameLength, 0, out[0]);
   encode_can(mag_can::can_id(l, 1), f1, mag_can::kFrameLength, 0, out[1]);

@@ -5,7 +5,7 @@
 
 #include <cstring>
 
-#include "drivers/gps/gps_bytes.h"
+#include "drivers/byte_order.h"
 #include "drivers/gps/gps_encode.h"
 #include "drivers/gps/nmea_parse.h"
 #include "drivers/gps/novatel_parse.h"
@@ -16,6 +16,8 @@ namespace navd::test {
 namespace {
 
 using namespace drv::gps;
+using drv::get_le;
+using drv::put_le;
 
 bool parse(const char* body, NmeaSentence& s) {
   Bytes b;

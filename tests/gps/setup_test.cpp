@@ -5,7 +5,7 @@
 #include <random>
 
 #include "drivers/gps/gps_encode.h"
-#include "drivers/gps/gps_bytes.h"
+#include "drivers/byte_order.h"
 #include "drivers/gps/gps_setup.h"
 #include "tests/gps/documented.h"
 
@@ -13,6 +13,8 @@ namespace navd::test {
 namespace {
 
 using namespace drv::gps;
+using drv::get_le;
+using drv::put_le;
 
 std::vector<Bytes> ubx_packets(const Bytes& b) {
   PacketLexer lexer;
