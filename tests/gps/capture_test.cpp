@@ -4,7 +4,6 @@
 // clear error.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -12,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "tests/navtool_process.h"
 
 namespace navd::test {
 namespace {
@@ -35,13 +36,8 @@ Result decode(const std::string& args) {
                           std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".txt";
   const std::string cmd =
       std::string(NAVD_BINARY_DIR) + "/tools/navtool decode " + args + " 2>" + err;
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  r.err = slurp(err);
+  const CommandResult c = run_command(cmd);
+  Result r{c.status, c.output, slurp(err)};
   std::remove(err.c_str());
   return r;
 }

@@ -16,7 +16,6 @@ namespace navd::test {
 namespace {
 
 using namespace drv::gps;
-using drv::get_le;
 using drv::put_le;
 
 bool parse(const char* body, NmeaSentence& s) {

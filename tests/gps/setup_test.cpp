@@ -14,7 +14,6 @@ namespace {
 
 using namespace drv::gps;
 using drv::get_le;
-using drv::put_le;
 
 std::vector<Bytes> ubx_packets(const Bytes& b) {
   PacketLexer lexer;

@@ -4,7 +4,6 @@
 // edges at 200 Hz.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstring>
@@ -15,6 +14,7 @@
 
 #include "drivers/navlog/navlog_writer.h"
 #include "tests/navlog/navlog_test_util.h"
+#include "tests/navtool_process.h"
 
 namespace navd::test {
 namespace {
@@ -23,21 +23,7 @@ namespace nl = drv::navlog;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result navtool(const std::string& args) {
-  const std::string cmd = std::string(NAVD_BINARY_DIR) + "/tools/navtool " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
-}
+using Result = CommandResult;
 
 std::vector<std::string> lines(const std::string& s) {
   std::vector<std::string> v;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/navtool_process.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/sim_writer.h"
 
@@ -20,21 +21,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result navtool(const std::string& args) {
-  const std::string cmd = std::string(NAVD_BINARY_DIR) + "/tools/navtool " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
-}
+using Result = CommandResult;
 
 std::vector<std::string> lines_of(const fs::path& p) {
   std::ifstream in(p);
