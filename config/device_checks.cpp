@@ -57,14 +57,27 @@ int bits_per_char(const drv::SerialLine& l) {
 
 }  // namespace
 
-void finish_devices(NavdConfig& c, const std::string& file, const LineOf& line_of) {
+}  // namespace navd::config_detail
+
+namespace navd {
+
+void derive_device_settings(NavdConfig& c) {
   DevicesConfig& d = c.devices;
   d.imu.use_data_ready = d.imu_data_ready.enabled;
   d.imu.thermal_in_filter = c.filter.states.accel_temp;
   d.mag.serial.baud = d.mag_link.line.baud;
-  d.mag.serial.bits_per_char = bits_per_char(d.mag_link.line);
+  d.mag.serial.bits_per_char = config_detail::bits_per_char(d.mag_link.line);
   d.mag.modbus.unit = d.mag_link.unit;
   d.mag.modbus.poll_rate_hz = d.mag_link.poll_rate_hz;
+}
+
+}  // namespace navd
+
+namespace navd::config_detail {
+
+void finish_devices(NavdConfig& c, const std::string& file, const LineOf& line_of) {
+  derive_device_settings(c);
+  const DevicesConfig& d = c.devices;
 
   const LinkKind imu = d.imu_link.kind, gps = d.gps_link.kind, mag = d.mag_link.kind;
   require_link(file, line_of, "imu.device", imu, imu != LinkKind::Serial,

@@ -54,4 +54,13 @@ struct DevicesConfig {
   drv::MagDecoderConfig mag;
 };
 
+struct NavdConfig;
+
+/// Sets the decoder settings that follow from other keys: the IMU decoder
+/// applies the accelerometer thermal model only without the filter's
+/// temperature states, the data-ready flag follows its edge line, and the
+/// fluxgate's character time, Modbus unit and poll rate come from its link.
+/// The loader calls it; so must code that builds a config by hand.
+void derive_device_settings(NavdConfig& c);
+
 }  // namespace navd

@@ -106,7 +106,7 @@ TEST(RawPath, ThermalBiasIsRemovedExactlyOnce) {
   for (const bool states : {true, false}) {
     NavdConfig cfg = sim.config;
     cfg.filter.states.accel_temp = states;
-    cfg.devices.imu.thermal_in_filter = states;
+    derive_device_settings(cfg);
     cfg.devices.imu_calibration_file.clear();
     const post::LogInputs log = post::read_log_inputs(cfg, path);
     ASSERT_GT(log.inputs.imu.size(), 50000u);

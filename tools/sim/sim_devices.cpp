@@ -88,9 +88,6 @@ DevicesConfig sim_devices(const Scenario& sc) {
       d.mag_link.kind = LinkKind::Can;
       break;
   }
-  d.mag.serial.baud = d.mag_link.line.baud;
-  d.mag.modbus.poll_rate_hz = d.mag_link.poll_rate_hz;
-  d.imu.use_data_ready = d.imu_data_ready.enabled;
   return d;
 }
 

@@ -26,7 +26,8 @@ constexpr int kScansPerRead = 3;
 /// accelerometer thermal model and a first-order gyro one.
 drv::ImuCalibration sim_calibration(const Scenario& sc, const ThermalModel& accel_thermal);
 
-/// The [*.device] sections matching the scenario's [raw] choices.
+/// The [*.device] sections matching the scenario's [raw] choices; the
+/// settings derived from other keys are left to derive_device_settings.
 DevicesConfig sim_devices(const Scenario& sc);
 
 /// How the simulated card's records are timed on its transport.

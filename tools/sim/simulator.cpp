@@ -110,7 +110,7 @@ Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duratio
   sim.mag_model_error_n_nT = mag.model_error_n_nT();
   sim.config = make_config(scenario, imu, mag);
   sim.config.devices = sim_devices(scenario);
-  sim.config.devices.imu.thermal_in_filter = sim.config.filter.states.accel_temp;
+  derive_device_settings(sim.config);
   sim.imu_calibration = sim_calibration(scenario, imu.thermal());
 
   const std::int64_t end_ns = s_to_ns(sim.duration_s);
