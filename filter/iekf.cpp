@@ -72,23 +72,38 @@ UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const Measure
   }
   if (accepted == 0) return st;
 
+  // The first iterate is the prior, where the gating has already evaluated
+  // every model and formed H P and H P H^T: the accepted models' rows of
+  // those are the first iteration's, which then forms no product of its own.
+  Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxMeasurements, 1> rows(r.size());
+  int m = 0;
+  for (int k = 0, row0 = 0; k < count; row0 += models[k]->dim(), ++k)
+    if (use[k])
+      for (int j = 0; j < models[k]->dim(); ++j) rows(m++) = row0 + j;
+  rows.conservativeResize(m);
+  MeasVector r_i = r(rows);
+  JacobianMatrix Ht = H(rows, Eigen::all);
+  const MeasMatrix R_a = R(rows, rows);
+  GainMatrix PHt = HP(rows, Eigen::all).transpose();
+  MeasMatrix S = HPHt(rows, rows) + R_a;
+
   const FilterState prior = x;
   // Convergence is judged in units of each state's prior sigma: an absolute
   // test on the mixed-unit step cannot pass where the ECEF position's
   // rounding (~1e-9 m at 6.4e6 m) is above the tolerance.
   const StateVector inv_sigma = P.diagonal().cwiseSqrt().cwiseInverse();
   StateVector d_i = StateVector::Zero(n);
-  GainMatrix K, PHt;
-  JacobianMatrix Ht;
-  MeasMatrix S;
+  GainMatrix K;
   for (int it = 0; it < max_iterations_; ++it) {
-    evaluate(x, models, count, use.data(), r, H, it == 0 ? &R : nullptr);
-    Ht = H;
-    Ht.middleCols<3>(ia) = H.middleCols<3>(ia) * so3_left_jacobian(d_i.segment<3>(ia));
-    const MeasVector nu = r + Ht * d_i;
-    PHt.noalias() = P * Ht.transpose();
-    S.noalias() = Ht * PHt;
-    S += R;
+    if (it > 0) {
+      evaluate(x, models, count, use.data(), r_i, H, nullptr);
+      Ht = H;
+      Ht.middleCols<3>(ia) = H.middleCols<3>(ia) * so3_left_jacobian(d_i.segment<3>(ia));
+      PHt.noalias() = P * Ht.transpose();
+      S.noalias() = Ht * PHt;
+      S += R_a;
+    }
+    const MeasVector nu = r_i + Ht * d_i;
     Eigen::LLT<MeasMatrix> llt(S);
     if (llt.info() != Eigen::Success) {
       st.numerical_fault = true;

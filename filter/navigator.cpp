@@ -124,6 +124,7 @@ void Navigator::push_imu(const ImuSample& s) {
       out_.t_ns = s.t_ns;
     }
     corrected_ = false;
+    if (!imu_buf_.empty()) linearize_next(imu_buf_.front());
   }
   out_prev_ = s;
   have_out_prev_ = true;
@@ -228,19 +229,28 @@ void Navigator::add_static(const ImuSample& s) {
   static_.add(r.w_ib_b_radps, r.f_b_mps2);
 }
 
+void Navigator::linearize_next(const ImuSample& s) {
+  next_.inc = increment(x_, prev_, s);
+  next_.f_b_mps2 = next_.inc.dv_b_mps / next_.inc.dt_s;
+  next_.w_ib_b_radps = next_.inc.dphi_b_rad / next_.inc.dt_s;
+  prop_.linearize(next_.step, P_, x_, next_.f_b_mps2, next_.w_ib_b_radps, imu_);
+  next_.t_ns = s.t_ns;
+  next_.prev_t_ns = prev_.t_ns;
+}
+
 void Navigator::predict(const ImuSample& s) {
   const double dt = ns_to_s(s.t_ns - prev_.t_ns);
   if (dt * cfg_.imu.rate_hz > 1.5) ++counters_.imu_gaps;
-  const ImuIncrement inc = increment(x_, prev_, s);
-  const Eigen::Vector3d f = inc.dv_b_mps / dt, w = inc.dphi_b_rad / dt;
+  if (next_.t_ns != s.t_ns || next_.prev_t_ns != prev_.t_ns) linearize_next(s);
   if (observer_) {
     StateMatrix Phi;
-    prop_.transition(Phi, x_, f, w, dt, imu_);
+    prop_.transition(Phi, x_, next_.f_b_mps2, next_.w_ib_b_radps, dt, imu_);
     observer_->on_transition(s.t_ns, Phi);
   }
-  prop_.propagate(P_, x_, f, w, dt, imu_);
-  strapdown_step(x_.nav, inc, gravity_);
+  prop_.propagate(P_, next_.step, dt);
+  strapdown_step(x_.nav, next_.inc, gravity_);
   x_.nav.t_ns = s.t_ns;
+  next_.t_ns = INT64_MIN;
 }
 
 int Navigator::collect_gps(const ImuSample& s, const MeasurementModel** models, double* gates) {
@@ -484,8 +494,13 @@ bool Navigator::solution(Solution& out) const {
   // the output time, as one step of the error dynamics (the sensor-error
   // couplings included: a tilt error and the accelerometer bias that hides
   // it cancel), so that the uncertainty matches the solution it goes with.
+  // The dynamics are those of the delayed filter's next step, which it has
+  // already linearized at this P and x; with no sample waiting the output is
+  // the delayed estimate itself.
   const double dt = ns_to_s(out_.t_ns - x_.nav.t_ns);
-  const Eigen::Matrix<double, 9, 9> P = prop_.propagate_nav(P_, x_, f, w, dt, imu_);
+  const Eigen::Matrix<double, 9, 9> P = next_.t_ns == INT64_MIN
+                                            ? Eigen::Matrix<double, 9, 9>(P_.topLeftCorner<9, 9>())
+                                            : prop_.propagate_nav(P_, next_.step, dt);
   // To NED, block by block: fixed-size 3 x 3 products instead of a 9 x 9
   // block-diagonal rotation through Eigen's general product.
   for (int i = 0; i < 3; ++i)

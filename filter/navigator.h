@@ -73,6 +73,7 @@ class Navigator {
  private:
   void process_delayed(const ImuSample& s);
   void predict(const ImuSample& s);
+  void linearize_next(const ImuSample& s);
   void add_static(const ImuSample& s);
   void fuse_epoch(const ImuSample& s);
   int collect_gps(const ImuSample& s, const MeasurementModel** models, double* gates);
@@ -123,6 +124,16 @@ class Navigator {
   NavState out_;        // output predictor at the newest sample
   ImuSample out_prev_;  // newest sample
   bool have_out_prev_ = false;
+  // The delayed filter's next step (the oldest waiting sample), linearized
+  // once the newest sample is in: the solution's covariance and the step
+  // itself share it. t_ns is INT64_MIN when there is none.
+  struct NextStep {
+    std::int64_t t_ns = INT64_MIN, prev_t_ns = INT64_MIN;
+    ImuIncrement inc;
+    Eigen::Vector3d f_b_mps2, w_ib_b_radps;
+    CovariancePropagator::Step step;
+  };
+  NextStep next_;
   bool corrected_ = false;
 
   std::int64_t last_mag_fused_ns_ = INT64_MIN, last_constraint_ns_ = INT64_MIN;

@@ -8,14 +8,6 @@
 
 namespace navd {
 
-struct CovariancePropagator::NavRows {
-  Eigen::Matrix3d G;         // d(dv)/d(dr)
-  Eigen::Matrix3d Om;        // Omega_ie
-  Eigen::Matrix3d Fvpsi;     // -[(C f) x]
-  RowBlock3 CJf, CJw;        // C df/dx, C dw/dx (3 x n)
-};
-
-
 CovariancePropagator::CovariancePropagator(const FilterConfig& cfg, const StateLayout& L) : L_(L) {
   const int n = L.n();
   q_psd_ = StateVector::Zero(n);
@@ -51,11 +43,10 @@ CovariancePropagator::CovariancePropagator(const FilterConfig& cfg, const StateL
   chunks({Block::GyroBias, Block::GyroScale, Block::GyroMisalign}, gyro_chunks_);
 }
 
-void CovariancePropagator::nav_rows(NavRows& R, const FilterState& x, const Eigen::Vector3d& f,
+void CovariancePropagator::nav_rows(Step& R, const FilterState& x, const Eigen::Vector3d& f,
                                     const Eigen::Vector3d& w, const ImuCorrector& imu) const {
   const Eigen::Matrix3d C = x.nav.q_b_e.toRotationMatrix();
   R.G = earth::gravity_gradient_e(x.nav.r_e_m);
-  R.Om = skew(earth::omega_ie_e());
   R.Fvpsi = -skew(C * f);
   // C J on the non-zero chunks of J alone.
   const auto rotate = [&](const RowBlock3& J, const Chunks& ch, RowBlock3& CJ) {
@@ -69,6 +60,13 @@ void CovariancePropagator::nav_rows(NavRows& R, const FilterState& x, const Eige
   rotate(J, gyro_chunks_, R.CJw);
 }
 
+void CovariancePropagator::linearize(Step& s, const StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f,
+                                     const Eigen::Vector3d& w, const ImuCorrector& imu) const {
+  nav_rows(s, x, f, w, imu);
+  s.PFt.resize(L_.n(), 9);
+  times_nav_rows_t(s, P, s.PFt);
+}
+
 StateVector CovariancePropagator::process_noise(double dt) const {
   StateVector q = q_psd_ * dt;
   for (int i = 0; i < L_.n(); ++i)
@@ -76,101 +74,102 @@ StateVector CovariancePropagator::process_noise(double dt) const {
   return q;
 }
 
-// Every product is coefficient-based (lazyProduct): Eigen sends a product of
-// run-time size through its blocked GEMM (packing, kernels) once rows + cols +
-// depth >= 20, which for these 3 x k by k x n products costs more than the
-// arithmetic. Applied to transposes it forms T Phi^T column block by block.
+// out = a F_n^T: column r of out is the combination of a's columns that row
+// r of F names. The columns are contiguous, so each term is one vectorized
+// axpy of a's column length, and the structural zeros of the blocks are
+// skipped: Omega_ie has two non-zero entries, since the Earth turns about the
+// ECEF z axis.
 template <typename A, typename Out>
-void CovariancePropagator::nav_rows_times(const NavRows& R, const A& a, double dt, Out&& out) const {
-  out.template middleRows<3>(0) = a.template middleRows<3>(0) + dt * a.template middleRows<3>(3);
-  out.template middleRows<3>(3) =
-      a.template middleRows<3>(3) +
-      dt * (R.G.lazyProduct(a.template middleRows<3>(0)) - 2.0 * R.Om.lazyProduct(a.template middleRows<3>(3)) +
-            R.Fvpsi.lazyProduct(a.template middleRows<3>(6)));
-  out.template middleRows<3>(6) =
-      a.template middleRows<3>(6) - dt * R.Om.lazyProduct(a.template middleRows<3>(6));
-  // The sensor columns in fixed 3-wide chunks, the non-zero ones alone: a
-  // run-time inner dimension would make each coefficient a loop of its own.
-  for (int i = 0; i < accel_chunks_.count; ++i) {
-    const int c = accel_chunks_.first[i];
-    out.template middleRows<3>(3) +=
-        dt * R.CJf.template middleCols<3>(c).lazyProduct(a.template middleRows<3>(c));
+void CovariancePropagator::times_nav_rows_t(const Step& s, const A& a, Out& out) const {
+  constexpr double w = earth::kOmega_ie_radps;
+  for (int i = 0; i < 3; ++i) {
+    out.col(i) = a.col(3 + i);
+    out.col(3 + i) = s.G(i, 0) * a.col(0) + s.G(i, 1) * a.col(1) + s.G(i, 2) * a.col(2) +
+                     s.Fvpsi(i, 0) * a.col(6) + s.Fvpsi(i, 1) * a.col(7) + s.Fvpsi(i, 2) * a.col(8);
   }
-  for (int i = 0; i < gyro_chunks_.count; ++i) {
-    const int c = gyro_chunks_.first[i];
-    out.template middleRows<3>(6) +=
-        dt * R.CJw.template middleCols<3>(c).lazyProduct(a.template middleRows<3>(c));
-  }
+  out.col(3) += (2.0 * w) * a.col(4);  // Coriolis, -2 Omega_ie dv
+  out.col(4) -= (2.0 * w) * a.col(3);
+  out.col(6) = w * a.col(7);  // -Omega_ie psi
+  out.col(7) = -w * a.col(6);
+  out.col(8).setZero();
+  const auto sensor = [&](const RowBlock3& CJ, const Chunks& ch, int row) {
+    for (int k = 0; k < ch.count; ++k) {
+      const int c = ch.first[k];
+      for (int i = 0; i < 3; ++i)
+        out.col(row + i) += CJ(i, c) * a.col(c) + CJ(i, c + 1) * a.col(c + 1) + CJ(i, c + 2) * a.col(c + 2);
+    }
+  };
+  sensor(s.CJf, accel_chunks_, 3);
+  sensor(s.CJw, gyro_chunks_, 6);
+}
+
+// Phi_n = [I 0] + dt F_n, so P Phi_n^T = P's first nine columns + dt P F_n^T,
+// which is (Phi_n P)^T as P is symmetric; its transpose T = Phi_n P has the
+// contiguous columns that give T Phi_n^T the same way.
+template <typename Pt>
+Eigen::Matrix<double, 9, 9> CovariancePropagator::nav_block(const StateMatrix& P, const Step& s, double dt,
+                                                            Pt& P_phit) const {
+  P_phit = P.leftCols<9>() + dt * s.PFt;
+  const Eigen::Matrix<double, 9, Eigen::Dynamic, Eigen::ColMajor, 9, kMaxStates> T = P_phit.transpose();
+  Eigen::Matrix<double, 9, 9> TFt;
+  times_nav_rows_t(s, T, TFt);
+  Eigen::Matrix<double, 9, 9> Pn = T.leftCols<9>() + dt * TFt;
+  return 0.5 * (Pn + Pn.transpose());
+}
+
+void CovariancePropagator::propagate(StateMatrix& P, const Step& s, double dt) const {
+  const int n = L_.n();
+  const int m = n - 9;
+  // With the sensor rows of Phi diagonal (d), Phi P Phi^T is, block by block:
+  // the navigation corner Phi_n P Phi_n^T, the sensor-navigation block
+  // d_i (P Phi_n^T)_ij, and the sensor corner d_i d_j P_ij.
+  Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, kMaxStates, 9> Pt(n, 9);
+  const Eigen::Matrix<double, 9, 9> Pn = nav_block(P, s, dt, Pt);
+  StateVector d = StateVector::Ones(n);
+  for (int i = 9; i < n; ++i)
+    if (tau_inv_(i) > 0.0) d(i) = std::exp(-dt * tau_inv_(i));
+  P.bottomRightCorner(m, m).array() *= (d.tail(m) * d.tail(m).transpose()).array();
+  P.bottomLeftCorner(m, 9) = d.tail(m).asDiagonal() * Pt.bottomRows(m);
+  P.topRightCorner(9, m) = P.bottomLeftCorner(m, 9).transpose();
+  P.topLeftCorner<9, 9>() = Pn;
+  P.diagonal() += process_noise(dt);
 }
 
 void CovariancePropagator::propagate(StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f,
                                      const Eigen::Vector3d& w, double dt, const ImuCorrector& imu) const {
-  NavRows R;
-  nav_rows(R, x, f, w, imu);
-  const int n = L_.n();
-  const int m = n - 9;
+  Step s;
+  linearize(s, P, x, f, w, imu);
+  propagate(P, s, dt);
+}
 
-  // With P symmetric, T = Phi P has the transpose U = P Phi^T, whose columns
-  // are contiguous: its first nine are the nine computed rows of T, the rest
-  // P's sensor columns scaled by the sensor rows' diagonal d. The new
-  // navigation rows are then Phi's applied to U, vectorized like T's, and the
-  // sensor corner is d_i d_j P_ij; both are symmetric as written.
-  NavRowBlock T(9, n);  // the navigation rows of Phi P
-  nav_rows_times(R, P, dt, T);
-  StateVector d = StateVector::Ones(n);
-  for (int i = 9; i < n; ++i)
-    if (tau_inv_(i) > 0.0) d(i) = std::exp(-dt * tau_inv_(i));
-  StateMatrix U(n, n);
-  U.leftCols<9>() = T.transpose();
-  U.rightCols(m) = P.rightCols(m) * d.tail(m).asDiagonal();
-  NavRowBlock V(9, n);  // the navigation rows of Phi P Phi^T
-  nav_rows_times(R, U, dt, V);
-  P.bottomRightCorner(m, m).array() *= (d.tail(m) * d.tail(m).transpose()).array();
-  P.topRows<9>() = V;
-  P.bottomLeftCorner(m, 9) = V.rightCols(m).transpose();
-  P.topLeftCorner<9, 9>() = 0.5 * (V.leftCols<9>() + V.leftCols<9>().transpose());
-  P.diagonal() += process_noise(dt);
+Eigen::Matrix<double, 9, 9> CovariancePropagator::propagate_nav(const StateMatrix& P, const Step& s,
+                                                                double dt) const {
+  Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, kMaxStates, 9> Pt(L_.n(), 9);
+  Eigen::Matrix<double, 9, 9> Pn = nav_block(P, s, dt, Pt);
+  Pn.diagonal() += process_noise(dt).head<9>();
+  return Pn;
 }
 
 Eigen::Matrix<double, 9, 9> CovariancePropagator::propagate_nav(const StateMatrix& P, const FilterState& x,
                                                                 const Eigen::Vector3d& f, const Eigen::Vector3d& w,
                                                                 double dt, const ImuCorrector& imu) const {
-  NavRows R;
-  nav_rows(R, x, f, w, imu);
-  NavRowBlock T(9, L_.n());  // the navigation rows of Phi P
-  nav_rows_times(R, P, dt, T);
-  // Pn = T Phi^T, by columns: T's fixed 9 x 3 blocks keep the products vectorized.
-  Eigen::Matrix<double, 9, 9> Pn;
-  Pn.middleCols<3>(0) = T.middleCols<3>(0) + dt * T.middleCols<3>(3);
-  Eigen::Matrix<double, 9, 3> Tf = T.middleCols<3>(0) * R.G.transpose() -
-                                   2.0 * T.middleCols<3>(3) * R.Om.transpose() +
-                                   T.middleCols<3>(6) * R.Fvpsi.transpose();
-  for (int i = 0; i < accel_chunks_.count; ++i) {
-    const int c = accel_chunks_.first[i];
-    Tf.noalias() += T.middleCols<3>(c) * R.CJf.middleCols<3>(c).transpose();
-  }
-  Pn.middleCols<3>(3) = T.middleCols<3>(3) + dt * Tf;
-  Eigen::Matrix<double, 9, 3> Tw = -T.middleCols<3>(6) * R.Om.transpose();
-  for (int i = 0; i < gyro_chunks_.count; ++i) {
-    const int c = gyro_chunks_.first[i];
-    Tw.noalias() += T.middleCols<3>(c) * R.CJw.middleCols<3>(c).transpose();
-  }
-  Pn.middleCols<3>(6) = T.middleCols<3>(6) + dt * Tw;
-  Pn.diagonal() += process_noise(dt).head<9>();
-  return Pn;
+  Step s;
+  linearize(s, P, x, f, w, imu);
+  return propagate_nav(P, s, dt);
 }
 
 void CovariancePropagator::transition(StateMatrix& Phi, const FilterState& x, const Eigen::Vector3d& f,
                                       const Eigen::Vector3d& w, double dt, const ImuCorrector& imu) const {
-  NavRows R;
+  Step R;
   nav_rows(R, x, f, w, imu);
+  const Eigen::Matrix3d Om = skew(earth::omega_ie_e());
   const int n = L_.n();
   Phi.setIdentity(n, n);
   Phi.block<3, 3>(0, 3) += dt * Eigen::Matrix3d::Identity();
   Phi.block<3, 3>(3, 0) += dt * R.G;
-  Phi.block<3, 3>(3, 3) += -2.0 * dt * R.Om;
+  Phi.block<3, 3>(3, 3) += -2.0 * dt * Om;
   Phi.block<3, 3>(3, 6) += dt * R.Fvpsi;
-  Phi.block<3, 3>(6, 6) += -dt * R.Om;
+  Phi.block<3, 3>(6, 6) += -dt * Om;
   Phi.middleRows<3>(3) += dt * R.CJf;
   Phi.middleRows<3>(6) += dt * R.CJw;
   for (int i = 9; i < n; ++i)

@@ -22,13 +22,29 @@ class CovariancePropagator {
  public:
   CovariancePropagator(const FilterConfig& cfg, const StateLayout& L);
 
-  /// Propagates P over dt_s at the state x (start of the interval) with the
-  /// interval's mean corrected specific force and rate.
+  /// One step's linearization at the state x (start of the interval) with
+  /// the interval's mean corrected specific force and rate: the non-zero
+  /// blocks of the navigation rows F_n of F, and P F_n^T. It does not depend
+  /// on the step's length, so one Step serves the step itself and the
+  /// solution's covariance carried over the horizon from the same P and x.
+  struct Step {
+    Eigen::Matrix3d G;      // d(dv)/d(dr), the gravity gradient
+    Eigen::Matrix3d Fvpsi;  // d(dv)/d(psi) = -[(C f) x]
+    RowBlock3 CJf, CJw;     // C df/dx, C dw/dx (3 x n)
+    Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, kMaxStates, 9> PFt;  // P F_n^T (n x 9)
+  };
+  void linearize(Step& s, const StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f_b_mps2,
+                 const Eigen::Vector3d& w_ib_b_radps, const ImuCorrector& imu) const;
+
+  /// Propagates P over dt_s with the step s, linearized at this P.
+  void propagate(StateMatrix& P, const Step& s, double dt_s) const;
+  /// The same, linearizing first.
   void propagate(StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f_b_mps2,
                  const Eigen::Vector3d& w_ib_b_radps, double dt_s, const ImuCorrector& imu) const;
 
   /// The navigation block (the first nine rows and columns) of what propagate
   /// would give, Phi P Phi^T + Q, without forming the sensor rows: O(81 n).
+  Eigen::Matrix<double, 9, 9> propagate_nav(const StateMatrix& P, const Step& s, double dt_s) const;
   Eigen::Matrix<double, 9, 9> propagate_nav(const StateMatrix& P, const FilterState& x,
                                             const Eigen::Vector3d& f_b_mps2, const Eigen::Vector3d& w_ib_b_radps,
                                             double dt_s, const ImuCorrector& imu) const;
@@ -41,13 +57,15 @@ class CovariancePropagator {
   StateVector process_noise(double dt_s) const;
 
  private:
-  using NavRowBlock = Eigen::Matrix<double, 9, Eigen::Dynamic, Eigen::ColMajor, 9, kMaxStates>;
-  struct NavRows;  // the non-zero blocks of the navigation rows of F
-  // out = the nine navigation rows of Phi a (a has the state rows).
+  // out = a F_n^T (a has n columns).
   template <typename A, typename Out>
-  void nav_rows_times(const NavRows& R, const A& a, double dt, Out&& out) const;
-  void nav_rows(NavRows& R, const FilterState& x, const Eigen::Vector3d& f, const Eigen::Vector3d& w,
+  void times_nav_rows_t(const Step& s, const A& a, Out& out) const;
+  void nav_rows(Step& s, const FilterState& x, const Eigen::Vector3d& f, const Eigen::Vector3d& w,
                 const ImuCorrector& imu) const;
+  // Phi_n P Phi_n^T (symmetrized), Phi_n the nine navigation rows of Phi;
+  // Pt = P Phi_n^T on the way.
+  template <typename Pt>
+  Eigen::Matrix<double, 9, 9> nav_block(const StateMatrix& P, const Step& s, double dt, Pt& P_phit) const;
 
   StateLayout L_;
   StateVector q_psd_;  // white-noise power spectral density per state

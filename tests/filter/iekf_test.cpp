@@ -276,6 +276,13 @@ TEST(IteratedUpdate, GateRejectsA100SigmaOutlierAndAcceptsAConsistentMeasurement
   EXPECT_LT(boxminus(x, x_alone, L).norm(), 1e-12);
   EXPECT_LT((P - P_alone).norm(), 1e-15 * P_alone.norm());
   EXPECT_GT(boxminus(x, prior, L).norm(), 0.0);
+  // And with the outlier first in the batch, so the fused rows are not the leading ones.
+  FilterState x_swapped = prior;
+  StateMatrix P_swapped = P0;
+  const MeasurementModel* swapped[] = {&bad, &good};
+  IteratedUpdate(L, 3, 1e-12).update(x_swapped, P_swapped, swapped, 2, gates);
+  EXPECT_LT(boxminus(x_swapped, x_alone, L).norm(), 1e-12);
+  EXPECT_LT((P_swapped - P_alone).norm(), 1e-15 * P_alone.norm());
 
   // The outlier alone changes nothing.
   FilterState x_bad = prior;

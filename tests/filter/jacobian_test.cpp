@@ -213,6 +213,27 @@ TEST(CovariancePropagation, BlockwiseEqualsDenseProductWith40States) {
   expect_propagate_is_dense_product(test::all_states(), BiasProcess::GaussMarkov, 40);
   expect_propagate_is_dense_product(test::all_states(), BiasProcess::RandomWalk, 40);
 }
+// The solution's covariance carried over the horizon is the navigation block
+// of the full propagation, Q included, for every state set.
+TEST(CovariancePropagation, NavigationBlockEqualsFullPropagation) {
+  for (const StateSelection& sel : {StateSelection{}, with({&StateSelection::accel_temp}), test::all_states()}) {
+    const FilterConfig cfg = test::test_config(sel);
+    const StateLayout L(sel);
+    const ImuCorrector imu(cfg.imu, L);
+    const CovariancePropagator prop(cfg, L);
+    const FilterState x = test::realistic_state(7);
+    const Eigen::Vector3d f(1.5, -0.4, -9.9), w(-0.03, 0.05, -0.2);
+    const double dt = 0.2;
+    const StateMatrix P0 = random_covariance(L, 8);
+    StateMatrix P = P0;
+    prop.propagate(P, x, f, w, dt, imu);
+    const Eigen::Matrix<double, 9, 9> Pn = prop.propagate_nav(P0, x, f, w, dt, imu);
+    const Eigen::Matrix<double, 9, 9> full = P.topLeftCorner<9, 9>();
+    EXPECT_LT((Pn - full).norm(), 1e-13 * full.norm()) << "n = " << L.n();
+    EXPECT_EQ(Pn, Pn.transpose()) << "n = " << L.n();
+  }
+}
+
 TEST(CovariancePropagation, BlockwiseEqualsDenseProductWithoutBiasStates) {
   StateSelection s;
   s.accel_bias = s.gyro_bias = false;
