@@ -502,10 +502,13 @@ bool Navigator::solution(Solution& out) const {
                                             ? Eigen::Matrix<double, 9, 9>(P_.topLeftCorner<9, 9>())
                                             : prop_.propagate_nav(P_, next_.step, dt);
   // To NED, block by block: fixed-size 3 x 3 products instead of a 9 x 9
-  // block-diagonal rotation through Eigen's general product.
+  // block-diagonal rotation through Eigen's general product, the blocks
+  // below the diagonal as the transposes of those above.
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
+    for (int j = i; j < 3; ++j) {
       out.P_nav_n.block<3, 3>(3 * i, 3 * j) = C_e_n * P.block<3, 3>(3 * i, 3 * j) * C_e_n.transpose();
+      if (j > i) out.P_nav_n.block<3, 3>(3 * j, 3 * i) = out.P_nav_n.block<3, 3>(3 * i, 3 * j).transpose();
+    }
   out.sigma_r_n_m = out.P_nav_n.diagonal().segment<3>(0).cwiseSqrt();
   out.sigma_v_n_mps = out.P_nav_n.diagonal().segment<3>(3).cwiseSqrt();
   // Euler-angle errors from the rotation-vector error in NED: psi_n = M d(rpy).

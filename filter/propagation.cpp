@@ -23,6 +23,7 @@ CovariancePropagator::CovariancePropagator(const FilterConfig& cfg, const StateL
     if (!L.has(b)) return;
     if (imu.bias_process == BiasProcess::GaussMarkov) {
       tau_inv_.segment<3>(L.at(b)).setConstant(1.0 / imu.bias_tau_s);
+      gauss_markov_ = true;
       gm_var_.segment<3>(L.at(b)).setConstant(process * process);
     } else {
       set(b, process * process);
@@ -69,6 +70,7 @@ void CovariancePropagator::linearize(Step& s, const StateMatrix& P, const Filter
 
 StateVector CovariancePropagator::process_noise(double dt) const {
   StateVector q = q_psd_ * dt;
+  if (!gauss_markov_) return q;
   for (int i = 0; i < L_.n(); ++i)
     if (tau_inv_(i) > 0.0) q(i) += gm_var_(i) * (1.0 - std::exp(-2.0 * dt * tau_inv_(i)));
   return q;
@@ -125,11 +127,15 @@ void CovariancePropagator::propagate(StateMatrix& P, const Step& s, double dt) c
   // d_i (P Phi_n^T)_ij, and the sensor corner d_i d_j P_ij.
   Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, kMaxStates, 9> Pt(n, 9);
   const Eigen::Matrix<double, 9, 9> Pn = nav_block(P, s, dt, Pt);
-  StateVector d = StateVector::Ones(n);
-  for (int i = 9; i < n; ++i)
-    if (tau_inv_(i) > 0.0) d(i) = std::exp(-dt * tau_inv_(i));
-  P.bottomRightCorner(m, m).array() *= (d.tail(m) * d.tail(m).transpose()).array();
-  P.bottomLeftCorner(m, 9) = d.tail(m).asDiagonal() * Pt.bottomRows(m);
+  if (gauss_markov_) {
+    StateVector d = StateVector::Ones(n);
+    for (int i = 9; i < n; ++i)
+      if (tau_inv_(i) > 0.0) d(i) = std::exp(-dt * tau_inv_(i));
+    P.bottomRightCorner(m, m).array() *= (d.tail(m) * d.tail(m).transpose()).array();
+    P.bottomLeftCorner(m, 9) = d.tail(m).asDiagonal() * Pt.bottomRows(m);
+  } else {  // random walks: d is one
+    P.bottomLeftCorner(m, 9) = Pt.bottomRows(m);
+  }
   P.topRightCorner(9, m) = P.bottomLeftCorner(m, 9).transpose();
   P.topLeftCorner<9, 9>() = Pn;
   P.diagonal() += process_noise(dt);

@@ -71,6 +71,7 @@ class CovariancePropagator {
   StateVector q_psd_;  // white-noise power spectral density per state
   StateVector tau_inv_;  // 1/tau of Gauss-Markov states, else 0
   StateVector gm_var_;   // steady-state variance of Gauss-Markov states
+  bool gauss_markov_ = false;  // any state is Gauss-Markov (else every sensor row of Phi is the identity's)
   // First columns of the 3-wide chunks of the accelerometer- and gyro-error
   // states (every one of those blocks is 3 or 6 wide): the only columns where
   // d(df)/dx and d(dw)/dx are not zero.
