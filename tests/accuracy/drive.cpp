@@ -12,11 +12,7 @@ namespace navd::test {
 Drive run_drive(const sim::Simulation& sim, const NavdConfig& cfg, double from_s, const DriveInputs& in) {
   post::RunInputs inputs;
   inputs.imu = sim.imu;
-  if (in.gps)
-    for (const GpsSample& g : sim.gps) {
-      const double t = ns_to_s(g.t_ns);
-      if (t < in.gps_outage_from_s || t >= in.gps_outage_to_s) inputs.gps.push_back(g);
-    }
+  if (in.gps) inputs.gps = sim.gps;
   if (in.mag) inputs.mag = sim.mag;
   return run_inputs(inputs, cfg, sim::truth_table(sim.truth), from_s, in.until_s);
 }

@@ -15,9 +15,6 @@ struct DriveInputs {
   bool gps = true;
   bool mag = true;
   double until_s = std::numeric_limits<double>::infinity();
-  // GPS samples valid in [gps_outage_from_s, gps_outage_to_s) are dropped.
-  double gps_outage_from_s = std::numeric_limits<double>::infinity();
-  double gps_outage_to_s = std::numeric_limits<double>::infinity();
 };
 
 struct Drive {

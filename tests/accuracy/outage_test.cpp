@@ -20,12 +20,12 @@ constexpr int kSeeds = 20;
 
 // The solution's last epoch is the end of the outage: nothing after it is fed.
 post::EvalEpoch end_of_outage(int seed, bool nhc) {
-  const sim::Simulation sim = sim::simulate(sim::load_scenario("van"), seed, kOutageTo_s + 1.0);
+  sim::Scenario sc = sim::load_scenario("van");
+  sc.gps.outages_s = {{kOutageFrom_s, kOutageTo_s}};
+  const sim::Simulation sim = sim::simulate(sc, seed, kOutageTo_s + 1.0);
   NavdConfig cfg = sim.config;
   cfg.filter.constraints.nhc = nhc;
   DriveInputs in;
-  in.gps_outage_from_s = kOutageFrom_s;
-  in.gps_outage_to_s = kOutageTo_s;
   in.until_s = kOutageTo_s;
   const Drive d = run_drive(sim, cfg, kOutageFrom_s, in);
   EXPECT_GE(d.eval.epochs.back().t_s, kOutageTo_s - 0.01) << "seed " << seed;

@@ -101,6 +101,10 @@ TEST(Scenario, BadInputNamesFileLineAndKey) {
                 .find("mag.soft_iron: expected three rows"),
             std::string::npos);
   EXPECT_NE(error_of("[[segment]]\nduration_s = 5 5\n").find("user.toml:2:"), std::string::npos);
+  EXPECT_EQ(error_of("[gps]\noutages_s = [[5, 2]]\n[[segment]]\nduration_s = 5\n"),
+            "user.toml:2: gps.outages_s: each pair needs 0 <= start < end");
+  EXPECT_EQ(error_of("[gps]\noutages_s = [5, 2]\n[[segment]]\nduration_s = 5\n"),
+            "user.toml:2: gps.outages_s: expected an array of [start, end] pairs");
   EXPECT_THROW(load_scenario("/nonexistent/scenario.toml"), std::runtime_error);
 }
 

@@ -66,6 +66,20 @@ TEST(Simulation, SampleCountsAndTimes) {
   EXPECT_EQ(simulate(load_scenario("van"), 1).truth.back().t_ns, 600000000000);
 }
 
+// [gps] outages_s = [[10, 12.5], [20, 21]] in a scenario file: no fix valid
+// inside either window, every other one kept.
+TEST(Simulation, GpsOutagesLeaveNoFixInsideTheirWindows) {
+  const Scenario sc = parse_scenario(
+      "motion = \"van\"\n[gps]\noutages_s = [[10, 12.5], [20, 21]]\n", "outage.toml");
+  const Simulation sim = simulate(sc, 1, 30.0);
+  EXPECT_EQ(sim.gps.size(), 301u - 25u - 10u);
+  for (const GpsSample& g : sim.gps) {
+    const double t = ns_to_s(g.t_ns);
+    EXPECT_FALSE((t >= 10.0 && t < 12.5) || (t >= 20.0 && t < 21.0)) << t;
+  }
+  EXPECT_EQ(simulate(load_scenario("van"), 1, 30.0).gps.size(), 301u);
+}
+
 TEST(Simulation, NavdConfigDescribesTheSimulatedSensors) {
   const Scenario sc = load_scenario("thermal");
   const Simulation sim = simulate(sc, 4, 1.0);

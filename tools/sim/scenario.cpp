@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -86,6 +87,24 @@ class TableReader {
     Eigen::Matrix3d M;
     for (int i = 0; i < 3; ++i) M.row(i) = as_vector3(rows->get(i), key).transpose();
     return M;
+  }
+
+  /// An array of [start, end] pairs with 0 <= start < end (seconds).
+  std::vector<std::array<double, 2>> intervals(const std::string& key) {
+    std::vector<std::array<double, 2>> out;
+    const toml::node* n = get(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, key, "expected an array of [start, end] pairs");
+    for (const toml::node& e : *a) {
+      const toml::array* pair = e.as_array();
+      if (!pair || pair->size() != 2 || !pair->get(0)->is_number() || !pair->get(1)->is_number())
+        fail(&e, key, "expected an array of [start, end] pairs");
+      const double t0 = pair->get(0)->value<double>().value(), t1 = pair->get(1)->value<double>().value();
+      if (!(t0 >= 0.0 && t1 > t0)) fail(&e, key, "each pair needs 0 <= start < end");
+      out.push_back({t0, t1});
+    }
+    return out;
   }
 
   const toml::table* table(const std::string& key) {
@@ -174,6 +193,7 @@ void read_gps(TableReader r, GpsLevels& g) {
   g.sigma_vertical_m = r.non_negative("sigma_vertical_m", g.sigma_vertical_m);
   g.sigma_velocity_mps = r.non_negative("sigma_velocity_mps", g.sigma_velocity_mps);
   g.latency_s = r.non_negative("latency_s", g.latency_s);
+  g.outages_s = r.intervals("outages_s");
   const double fix = r.number("fix", g.fix);
   if (fix != 1 && fix != 2 && fix != 4 && fix != 5) r.fail(nullptr, "fix", "must be 1, 2, 4 or 5");
   g.fix = static_cast<int>(fix);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,6 +75,8 @@ struct GpsLevels {
   double sigma_velocity_mps = 0.02;
   double latency_s = 0.05;
   int fix = 4;
+  // No fix is written with a time of validity in [start, end) of any of these (s).
+  std::vector<std::array<double, 2>> outages_s;
 };
 
 struct MagLevels {

@@ -128,6 +128,13 @@ Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duratio
     if (k % keep_every == 0) sim.sensor_truth.push_back({t_ns, imu.errors(), imu.temperature_C()});
   }
   sample_sensor(traj, scenario.gps.rate_hz, sim.duration_s, gps, sim.gps);
+  const auto in_outage = [&](const GpsSample& g) {
+    const double t = ns_to_s(g.t_ns);
+    for (const auto& o : scenario.gps.outages_s)
+      if (t >= o[0] && t < o[1]) return true;
+    return false;
+  };
+  sim.gps.erase(std::remove_if(sim.gps.begin(), sim.gps.end(), in_outage), sim.gps.end());
   sample_sensor(traj, scenario.mag.rate_hz, sim.duration_s, mag, sim.mag);
   return sim;
 }
