@@ -231,9 +231,8 @@ void Navigator::add_static(const ImuSample& s) {
 
 void Navigator::linearize_next(const ImuSample& s) {
   next_.inc = increment(x_, prev_, s);
-  next_.f_b_mps2 = next_.inc.dv_b_mps / next_.inc.dt_s;
-  next_.w_ib_b_radps = next_.inc.dphi_b_rad / next_.inc.dt_s;
-  prop_.linearize(next_.step, P_, x_, next_.f_b_mps2, next_.w_ib_b_radps, imu_);
+  const double dt = next_.inc.dt_s;
+  prop_.linearize(next_.step, P_, x_, next_.inc.dv_b_mps / dt, next_.inc.dphi_b_rad / dt, imu_);
   next_.t_ns = s.t_ns;
   next_.prev_t_ns = prev_.t_ns;
 }
@@ -244,7 +243,7 @@ void Navigator::predict(const ImuSample& s) {
   if (next_.t_ns != s.t_ns || next_.prev_t_ns != prev_.t_ns) linearize_next(s);
   if (observer_) {
     StateMatrix Phi;
-    prop_.transition(Phi, x_, next_.f_b_mps2, next_.w_ib_b_radps, dt, imu_);
+    prop_.transition(Phi, x_, next_.inc.dv_b_mps / dt, next_.inc.dphi_b_rad / dt, dt, imu_);
     observer_->on_transition(s.t_ns, Phi);
   }
   prop_.propagate(P_, next_.step, dt);

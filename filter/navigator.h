@@ -130,7 +130,6 @@ class Navigator {
   struct NextStep {
     std::int64_t t_ns = INT64_MIN, prev_t_ns = INT64_MIN;
     ImuIncrement inc;
-    Eigen::Vector3d f_b_mps2, w_ib_b_radps;
     CovariancePropagator::Step step;
   };
   NextStep next_;

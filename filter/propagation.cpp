@@ -44,11 +44,11 @@ CovariancePropagator::CovariancePropagator(const FilterConfig& cfg, const StateL
   chunks({Block::GyroBias, Block::GyroScale, Block::GyroMisalign}, gyro_chunks_);
 }
 
-void CovariancePropagator::nav_rows(Step& R, const FilterState& x, const Eigen::Vector3d& f,
+void CovariancePropagator::nav_rows(Step& s, const FilterState& x, const Eigen::Vector3d& f,
                                     const Eigen::Vector3d& w, const ImuCorrector& imu) const {
   const Eigen::Matrix3d C = x.nav.q_b_e.toRotationMatrix();
-  R.G = earth::gravity_gradient_e(x.nav.r_e_m);
-  R.Fvpsi = -skew(C * f);
+  s.G = earth::gravity_gradient_e(x.nav.r_e_m);
+  s.Fvpsi = -skew(C * f);
   // C J on the non-zero chunks of J alone.
   const auto rotate = [&](const RowBlock3& J, const Chunks& ch, RowBlock3& CJ) {
     CJ.setZero(3, L_.n());
@@ -56,9 +56,9 @@ void CovariancePropagator::nav_rows(Step& R, const FilterState& x, const Eigen::
   };
   RowBlock3 J;
   imu.accel_jacobian(x, f, J);
-  rotate(J, accel_chunks_, R.CJf);
+  rotate(J, accel_chunks_, s.CJf);
   imu.gyro_jacobian(x, w, J);
-  rotate(J, gyro_chunks_, R.CJw);
+  rotate(J, gyro_chunks_, s.CJw);
 }
 
 void CovariancePropagator::linearize(Step& s, const StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f,
@@ -108,9 +108,8 @@ void CovariancePropagator::times_nav_rows_t(const Step& s, const A& a, Out& out)
 // Phi_n = [I 0] + dt F_n, so P Phi_n^T = P's first nine columns + dt P F_n^T,
 // which is (Phi_n P)^T as P is symmetric; its transpose T = Phi_n P has the
 // contiguous columns that give T Phi_n^T the same way.
-template <typename Pt>
 Eigen::Matrix<double, 9, 9> CovariancePropagator::nav_block(const StateMatrix& P, const Step& s, double dt,
-                                                            Pt& P_phit) const {
+                                                            NavColumns& P_phit) const {
   P_phit = P.leftCols<9>() + dt * s.PFt;
   const Eigen::Matrix<double, 9, Eigen::Dynamic, Eigen::ColMajor, 9, kMaxStates> T = P_phit.transpose();
   Eigen::Matrix<double, 9, 9> TFt;
@@ -125,7 +124,7 @@ void CovariancePropagator::propagate(StateMatrix& P, const Step& s, double dt) c
   // With the sensor rows of Phi diagonal (d), Phi P Phi^T is, block by block:
   // the navigation corner Phi_n P Phi_n^T, the sensor-navigation block
   // d_i (P Phi_n^T)_ij, and the sensor corner d_i d_j P_ij.
-  Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, kMaxStates, 9> Pt(n, 9);
+  NavColumns Pt(n, 9);
   const Eigen::Matrix<double, 9, 9> Pn = nav_block(P, s, dt, Pt);
   if (gauss_markov_) {
     StateVector d = StateVector::Ones(n);
@@ -150,7 +149,7 @@ void CovariancePropagator::propagate(StateMatrix& P, const FilterState& x, const
 
 Eigen::Matrix<double, 9, 9> CovariancePropagator::propagate_nav(const StateMatrix& P, const Step& s,
                                                                 double dt) const {
-  Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, kMaxStates, 9> Pt(L_.n(), 9);
+  NavColumns Pt(L_.n(), 9);
   Eigen::Matrix<double, 9, 9> Pn = nav_block(P, s, dt, Pt);
   Pn.diagonal() += process_noise(dt).head<9>();
   return Pn;
@@ -166,18 +165,18 @@ Eigen::Matrix<double, 9, 9> CovariancePropagator::propagate_nav(const StateMatri
 
 void CovariancePropagator::transition(StateMatrix& Phi, const FilterState& x, const Eigen::Vector3d& f,
                                       const Eigen::Vector3d& w, double dt, const ImuCorrector& imu) const {
-  Step R;
-  nav_rows(R, x, f, w, imu);
+  Step s;
+  nav_rows(s, x, f, w, imu);
   const Eigen::Matrix3d Om = skew(earth::omega_ie_e());
   const int n = L_.n();
   Phi.setIdentity(n, n);
   Phi.block<3, 3>(0, 3) += dt * Eigen::Matrix3d::Identity();
-  Phi.block<3, 3>(3, 0) += dt * R.G;
+  Phi.block<3, 3>(3, 0) += dt * s.G;
   Phi.block<3, 3>(3, 3) += -2.0 * dt * Om;
-  Phi.block<3, 3>(3, 6) += dt * R.Fvpsi;
+  Phi.block<3, 3>(3, 6) += dt * s.Fvpsi;
   Phi.block<3, 3>(6, 6) += -dt * Om;
-  Phi.middleRows<3>(3) += dt * R.CJf;
-  Phi.middleRows<3>(6) += dt * R.CJw;
+  Phi.middleRows<3>(3) += dt * s.CJf;
+  Phi.middleRows<3>(6) += dt * s.CJw;
   for (int i = 9; i < n; ++i)
     if (tau_inv_(i) > 0.0) Phi(i, i) = std::exp(-dt * tau_inv_(i));
 }

@@ -27,11 +27,13 @@ class CovariancePropagator {
   /// blocks of the navigation rows F_n of F, and P F_n^T. It does not depend
   /// on the step's length, so one Step serves the step itself and the
   /// solution's covariance carried over the horizon from the same P and x.
+  /// n x 9: the navigation columns of an n x n matrix.
+  using NavColumns = Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, kMaxStates, 9>;
   struct Step {
     Eigen::Matrix3d G;      // d(dv)/d(dr), the gravity gradient
     Eigen::Matrix3d Fvpsi;  // d(dv)/d(psi) = -[(C f) x]
     RowBlock3 CJf, CJw;     // C df/dx, C dw/dx (3 x n)
-    Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::ColMajor, kMaxStates, 9> PFt;  // P F_n^T (n x 9)
+    NavColumns PFt;         // P F_n^T
   };
   void linearize(Step& s, const StateMatrix& P, const FilterState& x, const Eigen::Vector3d& f_b_mps2,
                  const Eigen::Vector3d& w_ib_b_radps, const ImuCorrector& imu) const;
@@ -64,8 +66,7 @@ class CovariancePropagator {
                 const ImuCorrector& imu) const;
   // Phi_n P Phi_n^T (symmetrized), Phi_n the nine navigation rows of Phi;
   // Pt = P Phi_n^T on the way.
-  template <typename Pt>
-  Eigen::Matrix<double, 9, 9> nav_block(const StateMatrix& P, const Step& s, double dt, Pt& P_phit) const;
+  Eigen::Matrix<double, 9, 9> nav_block(const StateMatrix& P, const Step& s, double dt, NavColumns& P_phit) const;
 
   StateLayout L_;
   StateVector q_psd_;  // white-noise power spectral density per state
