@@ -28,9 +28,8 @@ TEST(Robustness, DoubledNoiseLevelsKeepTheVanFiguresWithinOneAndAHalfTimesTheTar
   double_noise_levels(cfg.filter);
   const Drive d = run_drive(sim, cfg, 120.0);
   std::cout << post::format_table(d.eval) << post::run_summary(d.run) << "\n";
-  const double targets[9] = {0.008, 0.008, 0.012, 0.005, 0.005, 0.005, 0.01, 0.01, 0.04};
   for (int i = 0; i < 9; ++i)
-    EXPECT_LE(d.eval.stats[i].rms, 1.5 * targets[i]) << post::error_component_names()[i];
+    EXPECT_LE(d.eval.stats[i].rms, 1.5 * kVanTargets[i]) << post::error_component_names()[i] << " RMS";
   EXPECT_EQ(d.run.counters.numerical_faults, 0);
 }
 
