@@ -8,42 +8,80 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-add_compile_options(-Wall -Wextra -Werror)
+
+# Tests, benchmarks and -Werror are for navd's own development: on by default
+# only when navd is the top-level project, not when another project adds it.
+option(NAVD_ALL "Build everything; OFF builds only the filter (navd::core, navd::geodesy, navd::filter)" ON)
+option(NAVD_TRANSPORTS "The OS transports (termios, libmodbus, SocketCAN, libgpiod) and the programs" ON)
+option(NAVD_TESTS "Build the tests (ctest)" ${PROJECT_IS_TOP_LEVEL})
+option(NAVD_BENCHMARKS "Build the Google Benchmark programs in bench/" ${PROJECT_IS_TOP_LEVEL})
+option(NAVD_WERROR "Warnings are errors" ${PROJECT_IS_TOP_LEVEL})
+set(NAVD_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread (empty: none)")
+
+add_compile_options(-Wall -Wextra -Wshadow)
+if(NAVD_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(NAVD_SANITIZE)
+  add_compile_options(-fsanitize=${NAVD_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${NAVD_SANITIZE})
+endif()
 # RelWithDebInfo defaults to -O2; the filter's small fixed-size Eigen kernels
 # gain noticeably from -O3 and from the machine's vector units being allowed.
 string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
 
 include(GNUInstallDirs)
-list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+include(cmake/NavdTargets.cmake)
+include(cmake/NavdGeographicLib.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(GeographicLib REQUIRED)
-find_package(tomlplusplus REQUIRED)
-find_package(CLI11 REQUIRED)
 
-add_library(GeographicLib::GeographicLib INTERFACE IMPORTED)
-target_include_directories(GeographicLib::GeographicLib INTERFACE ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(GeographicLib::GeographicLib INTERFACE ${GeographicLib_LIBRARIES})
-
-# The magnetic models navd ships; the build tree uses them in place, an
-# installed navd from its data directory.
-set(NAVD_MAGNETIC_DIR_BUILD "${CMAKE_SOURCE_DIR}/data/magnetic")
+# The magnetic models navd ships: installed to its data directory, and copied
+# into the build tree's share/navd, where the build tree's programs find them
+# as an installed navd finds its own (runtime/magnetic_setup.h).
+set(NAVD_DATA_DIR_BUILD "${PROJECT_BINARY_DIR}/share/navd")
 set(NAVD_MAGNETIC_DIR_INSTALL "${CMAKE_INSTALL_FULL_DATADIR}/navd/magnetic")
+foreach(_f wmm2025.wmm wmm2025.wmm.cof)
+  configure_file(data/magnetic/${_f} ${NAVD_DATA_DIR_BUILD}/magnetic/${_f} COPYONLY)
+endforeach()
 install(FILES data/magnetic/wmm2025.wmm data/magnetic/wmm2025.wmm.cof
         DESTINATION ${CMAKE_INSTALL_DATADIR}/navd/magnetic)
 
+# Layers, each linking only those below it (docs/architecture.md).
+add_subdirectory(core)
+add_subdirectory(geodesy)
 add_subdirectory(filter)
-add_subdirectory(config)
-add_subdirectory(drivers)
-add_subdirectory(tools)
+set(_navd_headers core geodesy filter)
+if(NAVD_ALL)
+  find_package(tomlplusplus REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(ZLIB REQUIRED)
+  add_subdirectory(drivers)
+  add_subdirectory(config)
+  add_subdirectory(io)
+  add_subdirectory(runtime)
+  list(APPEND _navd_headers drivers config io runtime)
+  if(NAVD_TRANSPORTS)
+    add_subdirectory(daemon)
+    add_subdirectory(tools)
+  endif()
+endif()
+navd_headers(${_navd_headers})
 
-include(CTest)
-if(BUILD_TESTING)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/navdConfig.cmake.in ${PROJECT_BINARY_DIR}/navdConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/navd)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/navdConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(EXPORT navdTargets NAMESPACE navd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/navd COMPONENT dev)
+install(FILES ${PROJECT_BINARY_DIR}/navdConfig.cmake ${PROJECT_BINARY_DIR}/navdConfigVersion.cmake
+              cmake/NavdGeographicLib.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/navd COMPONENT dev)
+
+if(NAVD_TESTS AND NAVD_ALL AND NAVD_TRANSPORTS)
+  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
-
-option(NAVD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
-if(NAVD_BENCHMARKS)
+if(NAVD_BENCHMARKS AND NAVD_ALL AND NAVD_TRANSPORTS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()

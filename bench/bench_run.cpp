@@ -11,12 +11,12 @@
 #include <memory>
 #include <string>
 
-#include "filter/magnetic_field.h"
-#include "tools/io/gps_csv.h"
-#include "tools/io/imu_csv.h"
-#include "tools/io/mag_csv.h"
-#include "tools/post/runner.h"
-#include "tools/post/solution_csv.h"
+#include "runtime/magnetic_setup.h"
+#include "io/gps_csv.h"
+#include "io/imu_csv.h"
+#include "io/mag_csv.h"
+#include "runtime/run_inputs.h"
+#include "runtime/solution_csv.h"
 #include "tools/sim/sim_writer.h"
 
 namespace navd::bench {
@@ -46,7 +46,7 @@ class VanDrive {
 
 struct Inputs {
   NavdConfig cfg;
-  post::RunInputs in;
+  runtime::RunInputs in;
 };
 
 Inputs read_inputs(const VanDrive& d) {
@@ -68,12 +68,12 @@ void BM_NavtoolRun(benchmark::State& state) {
   const VanDrive& d = VanDrive::get();
   for (auto _ : state) {
     const Inputs r = read_inputs(d);
-    const MagneticReference ref = MagneticReference::from_config(r.cfg.filter);
-    post::SolutionCsvWriter out(d.file("solution.csv"), StateLayout(r.cfg.filter.states),
+    const MagneticReference ref = runtime::magnetic_reference(r.cfg.filter);
+    runtime::SolutionCsvWriter out(d.file("solution.csv"), StateLayout(r.cfg.filter.states),
                                 r.cfg.output.covariance, "bench");
-    post::RunSinks sinks;
+    runtime::FeedSinks sinks;
     sinks.solution = [&](const Solution& s) { out.write(s); };
-    const post::RunResult res = post::run_navigator(r.cfg, &ref, r.in, {}, sinks);
+    const runtime::FeedResult res = runtime::run_inputs(r.cfg, &ref, r.in, {}, sinks);
     out.close();
     benchmark::DoNotOptimize(res.solutions);
   }
@@ -91,7 +91,7 @@ void BM_ReadInputs(benchmark::State& state) {
 void BM_LoadMagneticModel(benchmark::State& state) {
   const NavdConfig cfg = load_config(VanDrive::get().file("navd.toml"));
   for (auto _ : state) {
-    const MagneticReference ref = MagneticReference::from_config(cfg.filter);
+    const MagneticReference ref = runtime::magnetic_reference(cfg.filter);
     benchmark::DoNotOptimize(&ref);
   }
 }
@@ -99,10 +99,10 @@ void BM_LoadMagneticModel(benchmark::State& state) {
 // The filter over the drive in memory, solutions taken at 200 Hz but not written.
 void BM_FilterOnly(benchmark::State& state) {
   const Inputs r = read_inputs(VanDrive::get());
-  const MagneticReference ref = MagneticReference::from_config(r.cfg.filter);
+  const MagneticReference ref = runtime::magnetic_reference(r.cfg.filter);
   std::size_t solutions = 0;
   for (auto _ : state) {
-    const post::RunResult res = post::run_navigator(r.cfg, &ref, r.in, {}, {});
+    const runtime::FeedResult res = runtime::run_inputs(r.cfg, &ref, r.in, {}, {});
     solutions = res.solutions;
   }
   state.counters["solutions"] = static_cast<double>(solutions);
@@ -115,19 +115,19 @@ void BM_FilterOnly(benchmark::State& state) {
 void BM_WriteSolution(benchmark::State& state) {
   const VanDrive& d = VanDrive::get();
   const Inputs r = read_inputs(d);
-  const MagneticReference ref = MagneticReference::from_config(r.cfg.filter);
+  const MagneticReference ref = runtime::magnetic_reference(r.cfg.filter);
   constexpr std::size_t kKept = 2000;
   const std::size_t rows = static_cast<std::size_t>(kDriveSeconds * r.cfg.filter.filter.output_rate_hz);
   std::vector<Solution> kept;
   kept.reserve(kKept);
-  post::RunSinks sinks;
+  runtime::FeedSinks sinks;
   sinks.solution = [&](const Solution& s) {
     if (kept.size() < kKept && s.t_ns > s_to_ns(120.0)) kept.push_back(s);
   };
-  post::run_navigator(r.cfg, &ref, r.in, {}, sinks);
+  runtime::run_inputs(r.cfg, &ref, r.in, {}, sinks);
   const StateLayout L(r.cfg.filter.states);
   for (auto _ : state) {
-    post::SolutionCsvWriter out(d.file("solution.csv"), L, r.cfg.output.covariance, "bench");
+    runtime::SolutionCsvWriter out(d.file("solution.csv"), L, r.cfg.output.covariance, "bench");
     for (std::size_t i = 0; i < rows; ++i) out.write(kept[i % kept.size()]);
     out.close();
   }

@@ -12,7 +12,7 @@
 #include "filter/fuse_gps.h"
 #include "filter/fuse_mag.h"
 #include "filter/iekf.h"
-#include "filter/magnetic_field.h"
+#include "runtime/magnetic_setup.h"
 
 namespace navd::bench {
 namespace {
@@ -68,7 +68,7 @@ void BM_GpsUpdate(benchmark::State& state) {
 void BM_MagUpdate(benchmark::State& state) {
   const FilterFixture f(config_with_states(kStates));
   const IteratedUpdate iekf(f.L, 3, 0.0);
-  const MagneticReference ref = MagneticReference::from_config(f.cfg);
+  const MagneticReference ref = runtime::magnetic_reference(f.cfg);
   const Eigen::Vector3d B_ref_e = ref.field_e_nT(earth::ecef_to_geodetic(f.x.nav.r_e_m), f.cfg.decimal_year);
   MagVectorModel mag(f.L);
   measure(mag, f.x, f.L, Eigen::Vector3d(30.0, -20.0, 40.0),

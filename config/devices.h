@@ -11,8 +11,7 @@
 #include "drivers/gps/gps_config.h"
 #include "drivers/imu/adc_config.h"
 #include "drivers/mag/mag_config.h"
-#include "drivers/transport/serial_line.h"
-#include "drivers/transport/serial_port.h"
+#include "drivers/serial_line.h"
 
 namespace navd {
 

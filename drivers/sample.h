@@ -1,4 +1,4 @@
-// The sample a driver hands on: the payload in physical units (filter/samples.h)
+// The sample a driver hands on: the payload in physical units (core/samples.h)
 // with where it came from and when. Both times are on CLOCK_MONOTONIC; the
 // filter fuses at the time of validity, the arrival time tells the latency.
 // The payload's own t_ns equals meta.t_valid_ns.
@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "filter/samples.h"
+#include "core/samples.h"
 
 namespace navd::drv {
 

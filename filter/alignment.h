@@ -9,7 +9,7 @@
 
 #include "filter/filter_config.h"
 #include "filter/filter_state.h"
-#include "filter/samples.h"
+#include "core/samples.h"
 
 namespace navd {
 

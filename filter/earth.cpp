@@ -1,38 +1,9 @@
 #include "filter/earth.h"
 
-#include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/NormalGravity.hpp>
 #include <cmath>
 
 namespace navd::earth {
-namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kDegToRad = M_PI / 180.0;
-}  // namespace
-
-Eigen::Vector3d geodetic_to_ecef(const Geodetic& g) {
-  Eigen::Vector3d r;
-  GeographicLib::Geocentric::WGS84().Forward(g.lat_rad * kRadToDeg, g.lon_rad * kRadToDeg, g.h_m,
-                                             r.x(), r.y(), r.z());
-  return r;
-}
-
-Geodetic ecef_to_geodetic(const Eigen::Vector3d& r_e_m) {
-  double lat, lon, h;
-  GeographicLib::Geocentric::WGS84().Reverse(r_e_m.x(), r_e_m.y(), r_e_m.z(), lat, lon, h);
-  return {lat * kDegToRad, lon * kDegToRad, h};
-}
-
-Eigen::Matrix3d C_n_e(double lat_rad, double lon_rad) {
-  const double sl = std::sin(lat_rad), cl = std::cos(lat_rad);
-  const double so = std::sin(lon_rad), co = std::cos(lon_rad);
-  Eigen::Matrix3d C;
-  // Columns: north, east, down unit vectors in ECEF (Groves eq. 2.150).
-  C << -sl * co, -so, -cl * co,
-       -sl * so,  co, -cl * so,
-        cl,      0.0, -sl;
-  return C;
-}
 
 Eigen::Vector3d gravity_e(const Eigen::Vector3d& r_e_m) {
   Eigen::Vector3d g;

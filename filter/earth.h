@@ -1,5 +1,6 @@
-// The WGS84 Earth: geodetic <-> ECEF conversion, the local NED frame, normal
-// gravity and Earth rotation, all through GeographicLib.
+// The WGS84 Earth the filter integrates in: normal gravity and Earth rotation
+// (through GeographicLib); the geodetic conversions and the NED frame are in
+// geodesy/wgs84.h and core/geodetic.h.
 //
 // GeographicLib hands out local vectors east-north-up; everything here is
 // converted to north-east-down, navd's local frame.
@@ -10,17 +11,10 @@
 
 #include <Eigen/Dense>
 
-namespace navd {
+#include "core/geodetic.h"
+#include "geodesy/wgs84.h"
 
-/// Geodetic coordinates on WGS84: latitude and longitude in rad, height above
-/// the ellipsoid in m.
-struct Geodetic {
-  double lat_rad = 0.0;
-  double lon_rad = 0.0;
-  double h_m = 0.0;
-};
-
-namespace earth {
+namespace navd::earth {
 
 /// WGS84 Earth rotation rate (rad/s).
 constexpr double kOmega_ie_radps = 7.292115e-5;
@@ -29,15 +23,6 @@ constexpr double kGM_m3ps2 = 3.986004418e14;
 
 /// omega_ie_e: Earth rotation vector in ECEF (rad/s).
 inline Eigen::Vector3d omega_ie_e() { return {0.0, 0.0, kOmega_ie_radps}; }
-
-/// ECEF position (m) of a geodetic point.
-Eigen::Vector3d geodetic_to_ecef(const Geodetic& g);
-
-/// Geodetic coordinates of an ECEF position (m); exact (Karney's method).
-Geodetic ecef_to_geodetic(const Eigen::Vector3d& r_e_m);
-
-/// C_n_e: rotates local NED coordinates at (lat, lon) to ECEF.
-Eigen::Matrix3d C_n_e(double lat_rad, double lon_rad);
 
 /// g_e: gravity (gravitation plus centrifugal) of the WGS84 normal gravity
 /// field at ECEF position r_e_m, in ECEF (m/s^2). Valid above and below the
@@ -68,5 +53,4 @@ class GravityCache {
   Eigen::Matrix3d G_ = Eigen::Matrix3d::Zero();
 };
 
-}  // namespace earth
-}  // namespace navd
+}  // namespace navd::earth

@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <string>
 
-#include "filter/thermal_model.h"
+#include "core/thermal_model.h"
 
 namespace navd {
 

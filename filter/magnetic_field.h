@@ -10,10 +10,8 @@
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
-#include <vector>
 
-#include "filter/earth.h"
-#include "filter/filter_config.h"
+#include "core/geodetic.h"
 
 namespace GeographicLib {
 class MagneticModel;
@@ -29,25 +27,14 @@ double dip_rad(const Eigen::Vector3d& B_n_nT);
 
 class MagneticReference {
  public:
-  /// Loads GeographicLib model `model_name` (files NAME.wmm and NAME.wmm.cof)
-  /// from `dir`, or when `dir` is empty from the first of search_dirs("")
-  /// that has it. Reads files: set-up only. Throws std::runtime_error naming
-  /// the model and every directory tried when none has it.
-  explicit MagneticReference(const std::string& model_name, const std::string& dir = "");
+  /// A spherical-harmonic model loaded by the caller (runtime/magnetic_setup.h
+  /// finds and reads its files: the filter reads none). Throws
+  /// std::invalid_argument when model is null.
+  explicit MagneticReference(std::shared_ptr<const GeographicLib::MagneticModel> model);
 
   /// A fixed local field (NED, nT), the same everywhere and at all times: for
   /// a small operating area whose field has been measured.
   explicit MagneticReference(const Eigen::Vector3d& field_n_nT);
-
-  /// The reference FilterConfig asks for (mag_fixed_field, mag_fixed_field_n_nT,
-  /// mag_model_name, mag_model_dir). Throws when cfg.decimal_year lies outside
-  /// the model's time range.
-  static MagneticReference from_config(const FilterConfig& cfg);
-
-  /// The directories a model is looked for in: `dir` alone when given, else
-  /// navd's installed data dir, the source tree's data/magnetic, then
-  /// GeographicLib's DefaultMagneticPath().
-  static std::vector<std::string> search_dirs(const std::string& dir);
 
   /// Reference field at g (NED, nT) at time decimal_year. Never throws; outside
   /// the model's validity range (see in_range) the model is extrapolated.

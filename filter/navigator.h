@@ -58,8 +58,12 @@ class Navigator {
 
   bool aligned() const { return aligned_; }
   NavStatus status() const;
-  /// The solution at the newest IMU sample; false while aligning.
+  /// The solution at the newest IMU sample; false while aligning. It costs a
+  /// covariance step over the horizon: ask only when one is due.
   bool solution(Solution& out) const;
+  /// The time solution() would give (the newest accepted IMU sample's), so
+  /// that a caller can tell whether a solution is due without computing it.
+  std::int64_t output_t_ns() const { return out_.t_ns; }
   const NavCounters& counters() const { return counters_; }
   const StateLayout& layout() const { return L_; }
   /// The delayed-horizon estimate and its covariance.

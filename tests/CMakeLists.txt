@@ -14,11 +14,12 @@ function(navd_add_test name)
   target_compile_definitions(${name} PRIVATE
     NAVD_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
     NAVD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    NAVD_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    NAVD_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    NAVD_MAGNETIC_DIR_INSTALL="${NAVD_MAGNETIC_DIR_INSTALL}")
   # NO_PRETTY_VALUES: parameterised tests are named by their generators, not
   # by the bytes of their parameter.
   gtest_discover_tests(${name} NO_PRETTY_VALUES
-    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ENVIRONMENT "NAVD_DATA_DIR=${NAVD_DATA_DIR_BUILD}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "drivers/gps/gps_time.h"
-#include "filter/earth.h"
+#include "geodesy/wgs84.h"
 
 namespace navd::drv::gps {
 namespace {
@@ -228,8 +228,8 @@ void EpochAssembler::add(const UbxNavPosllh& m, std::int64_t t_rx_ns, EpochSink&
 void EpochAssembler::close_ubx(EpochSink& out) {
   if (!ubx_.has_itow) return;
   ubx_.has_itow = false;  // handed on (or dropped) once
-  int week;
   if (!ubx_.has_time) {
+    int week = 0;
     if (!week_for(ubx_.itow_ms, week)) {
       ++counters_.no_time;
       return;

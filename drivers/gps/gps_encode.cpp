@@ -12,7 +12,7 @@
 #include "drivers/gps/gps_time.h"
 #include "drivers/gps/novatel_parse.h"
 #include "drivers/gps/ubx_parse.h"
-#include "filter/earth.h"
+#include "geodesy/wgs84.h"
 
 namespace navd::drv::gps {
 namespace {

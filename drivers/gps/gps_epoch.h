@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "filter/samples.h"
+#include "core/samples.h"
 
 namespace navd::drv::gps {
 

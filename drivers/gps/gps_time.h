@@ -7,9 +7,10 @@
 
 #include <cstdint>
 
+#include "core/time.h"
+
 namespace navd::drv::gps {
 
-constexpr std::int64_t kNsPerS = 1000000000;
 constexpr std::int64_t kSecondsPerWeek = 604800;
 /// The GPS epoch on the Unix time line (s): 1980-01-06 is day 3657.
 constexpr std::int64_t kGpsEpochUnix_s = 315964800;

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "filter/samples.h"
+#include "core/samples.h"
 
 namespace navd::drv::gps {
 

@@ -13,7 +13,7 @@
 // the previous conversion is removed: v_k = v_meas,k - kappa_k v_meas,prev(k),
 // prev(k) the channel converted just before k in scan order. The first channel
 // of a scan has none (the converter rests between scans), so its kappa is 0.
-// After them the thermal bias (filter/thermal_model.h's form and sign: the
+// After them the thermal bias (core/thermal_model.h's form and sign: the
 // sensor reads f + b_T(T)) is subtracted: for the accelerometers only when the
 // filter does not carry the temperature states, for the gyros always (the
 // filter has no gyro thermal model). Gyro axis i uses its own temperature
@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "drivers/imu/adc_config.h"
-#include "filter/samples.h"
-#include "filter/thermal_model.h"
+#include "core/samples.h"
+#include "core/thermal_model.h"
 
 namespace navd::drv {
 

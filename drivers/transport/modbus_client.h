@@ -16,7 +16,7 @@
 #include "drivers/transport/backoff.h"
 #include "drivers/transport/reconnector.h"
 #include "drivers/transport/register_reader.h"
-#include "drivers/transport/serial_line.h"
+#include "drivers/serial_line.h"
 #include "drivers/transport/stream_health.h"
 
 struct _modbus;

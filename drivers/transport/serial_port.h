@@ -18,12 +18,10 @@
 #include "drivers/transport/backoff.h"
 #include "drivers/transport/io_status.h"
 #include "drivers/transport/reconnector.h"
-#include "drivers/transport/serial_line.h"
+#include "drivers/serial_line.h"
 #include "drivers/transport/stream_health.h"
 
 namespace navd::drv {
-
-enum class FlowControl { None, RtsCts, XonXoff };
 
 struct SerialConfig {
   std::string path;  // /dev/ttyUSB0, /dev/serial/by-id/..., a pty

@@ -3,32 +3,32 @@
 #include <algorithm>
 #include <memory>
 
-#include "filter/magnetic_field.h"
-#include "tools/post/solution_csv.h"
+#include "runtime/magnetic_setup.h"
+#include "runtime/solution_csv.h"
 #include "tools/sim/sim_writer.h"
 
 namespace navd::test {
 
 Drive run_drive(const sim::Simulation& sim, const NavdConfig& cfg, double from_s, const DriveInputs& in) {
-  post::RunInputs inputs;
+  runtime::RunInputs inputs;
   inputs.imu = sim.imu;
   if (in.gps) inputs.gps = sim.gps;
   if (in.mag) inputs.mag = sim.mag;
   return run_inputs(inputs, cfg, sim::truth_table(sim.truth), from_s, in.until_s);
 }
 
-Drive run_inputs(const post::RunInputs& inputs, const NavdConfig& cfg, const io::NavTable& truth,
+Drive run_inputs(const runtime::RunInputs& inputs, const NavdConfig& cfg, const io::NavTable& truth,
                  double from_s, double until_s) {
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off)
-    ref = std::make_unique<MagneticReference>(MagneticReference::from_config(cfg.filter));
-  post::SolutionTable table(StateLayout(cfg.filter.states), cfg.output.covariance);
-  post::RunOptions opt;
+    ref = std::make_unique<MagneticReference>(runtime::magnetic_reference(cfg.filter));
+  runtime::SolutionTable table(StateLayout(cfg.filter.states), cfg.output.covariance);
+  runtime::RunOptions opt;
   opt.until_s = until_s;
-  post::RunSinks sinks;
+  runtime::FeedSinks sinks;
   sinks.solution = [&](const Solution& s) { table.add(s); };
   Drive d;
-  d.run = post::run_navigator(cfg, ref.get(), inputs, opt, sinks);
+  d.run = runtime::run_inputs(cfg, ref.get(), inputs, opt, sinks);
   d.solution = table.table();
   d.eval = post::evaluate(truth, d.solution, from_s);
   return d;

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "tools/post/eval.h"
-#include "tools/post/runner.h"
+#include "runtime/run_inputs.h"
 #include "tools/sim/simulator.h"
 
 namespace navd::test {
@@ -24,7 +24,7 @@ struct DriveInputs {
 };
 
 struct Drive {
-  post::RunResult run;
+  runtime::FeedResult run;
   io::NavTable solution;
   post::EvalResult eval;
 };
@@ -34,7 +34,7 @@ struct Drive {
 Drive run_drive(const sim::Simulation& sim, const NavdConfig& cfg, double from_s, const DriveInputs& in = {});
 
 /// The same over given inputs (e.g. decoded from a navlog), against `truth`.
-Drive run_inputs(const post::RunInputs& inputs, const NavdConfig& cfg, const io::NavTable& truth,
+Drive run_inputs(const runtime::RunInputs& inputs, const NavdConfig& cfg, const io::NavTable& truth,
                  double from_s, double until_s = std::numeric_limits<double>::infinity());
 
 /// The true sensor errors closest to t_s.

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "filter/fuse_mag.h"
-#include "filter/magnetic_field.h"
+#include "runtime/magnetic_setup.h"
 #include "filter/rotation.h"
 #include "tests/accuracy/drive.h"
 #include "tools/sim/scenario.h"
@@ -24,7 +24,7 @@ struct HeadingError {
 
 // The compass against the truth, at every magnetometer sample from 120 s on.
 HeadingError compass_error(const sim::Simulation& sim, const MagConfig& mag) {
-  const MagneticReference ref = MagneticReference::from_config(sim.config.filter);
+  const MagneticReference ref = runtime::magnetic_reference(sim.config.filter);
   const Eigen::Matrix3d A = mag_calibration_matrix(mag);
   const std::int64_t dt_ns = sim.truth[1].t_ns - sim.truth[0].t_ns;
   HeadingError e;

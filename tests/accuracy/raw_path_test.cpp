@@ -11,9 +11,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "filter/thermal_model.h"
+#include "core/thermal_model.h"
 #include "tests/accuracy/drive.h"
-#include "tools/post/log_inputs.h"
+#include "runtime/log_inputs.h"
 #include "tools/sim/raw_writer.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/sim_writer.h"
@@ -63,7 +63,7 @@ TEST_P(RawPath, SolutionMatchesTheCsvPath) {
   // The calibration comes from the recording's header.
   NavdConfig cfg = sim.config;
   cfg.devices.imu_calibration_file.clear();
-  const post::LogInputs log = post::read_log_inputs(cfg, path);
+  const runtime::LogInputs log = runtime::read_log_inputs(cfg, path);
   std::cout << log.summary;
   for (const std::string& w : log.warnings) ADD_FAILURE() << "warning: " << w;
   for (const char* fault : {"missed=", "restarts=", "bad_", "checksum", "duplicates="})
@@ -78,7 +78,7 @@ TEST_P(RawPath, SolutionMatchesTheCsvPath) {
   EXPECT_EQ(log.inputs.mag.size(), sim.mag.size());
 
   const Drive csv = run_drive(sim, sim.config, kFrom_s);
-  const Drive raw = run_inputs(log.inputs, post::config_for_decoded(cfg, log.calibration),
+  const Drive raw = run_inputs(log.inputs, runtime::config_for_decoded(cfg, log.calibration),
                                sim::truth_table(sim.truth), kFrom_s);
   const post::EvalResult diff = post::evaluate(csv.solution, raw.solution, kFrom_s);
   std::cout << "raw path minus CSV path:\n" << post::format_table(diff);
@@ -108,7 +108,7 @@ TEST(RawPath, ThermalBiasIsRemovedExactlyOnce) {
     cfg.filter.states.accel_temp = states;
     derive_device_settings(cfg);
     cfg.devices.imu_calibration_file.clear();
-    const post::LogInputs log = post::read_log_inputs(cfg, path);
+    const runtime::LogInputs log = runtime::read_log_inputs(cfg, path);
     ASSERT_GT(log.inputs.imu.size(), 50000u);
     const ThermalModel& model = log.calibration.accel_thermal;
     ASSERT_GT(model.order, 0);
@@ -140,7 +140,7 @@ TEST(RawPath, TornRecordingDecodesEveryCompleteRecord) {
   std::filesystem::resize_file(path, size - 37);
   NavdConfig cfg = sim.config;
   cfg.devices.imu_calibration_file.clear();
-  const post::LogInputs log = post::read_log_inputs(cfg, path);
+  const runtime::LogInputs log = runtime::read_log_inputs(cfg, path);
   const auto torn = std::find_if(log.warnings.begin(), log.warnings.end(), [](const std::string& w) {
     return w.find("torn tail") != std::string::npos;
   });

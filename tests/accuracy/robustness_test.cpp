@@ -27,7 +27,7 @@ TEST(Robustness, DoubledNoiseLevelsKeepTheVanFiguresWithinOneAndAHalfTimesTheTar
   NavdConfig cfg = sim.config;
   double_noise_levels(cfg.filter);
   const Drive d = run_drive(sim, cfg, 120.0);
-  std::cout << post::format_table(d.eval) << post::run_summary(d.run) << "\n";
+  std::cout << post::format_table(d.eval) << runtime::run_summary(d.run) << "\n";
   for (int i = 0; i < 9; ++i)
     EXPECT_LE(d.eval.stats[i].rms, 1.5 * kVanTargets[i]) << post::error_component_names()[i] << " RMS";
   EXPECT_EQ(d.run.counters.numerical_faults, 0);

@@ -14,7 +14,7 @@ namespace {
 TEST(VanAccuracy, Seed1MeetsThePositionVelocityAttitudeTargets) {
   const sim::Simulation sim = sim::simulate(sim::load_scenario("van"), 1);
   const Drive d = run_drive(sim, sim.config, 120.0);
-  std::cout << post::format_table(d.eval) << post::run_summary(d.run) << "\n";
+  std::cout << post::format_table(d.eval) << runtime::run_summary(d.run) << "\n";
   for (int i = 0; i < 9; ++i)
     EXPECT_LE(d.eval.stats[i].rms, kVanTargets[i]) << post::error_component_names()[i] << " RMS";
   EXPECT_EQ(d.run.counters.numerical_faults, 0);

@@ -99,8 +99,8 @@ TEST_P(BadConfigTest, ErrorNamesFileLineAndKey) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ConfigErrors, BadConfigTest, testing::ValuesIn(kBadConfigs),
-                         [](const testing::TestParamInfo<BadConfig>& info) {
-                           return std::string(info.param.name);
+                         [](const testing::TestParamInfo<BadConfig>& p) {
+                           return std::string(p.param.name);
                          });
 
 TEST(ConfigErrors, IntegersAreAcceptedWhereFloatsAreExpected) {

@@ -5,7 +5,7 @@
 
 #include "filter/earth.h"
 #include "filter/rotation.h"
-#include "tools/io/nav_table.h"
+#include "io/nav_table.h"
 #include "tools/post/eval.h"
 
 namespace navd::post {

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "alloc_counter.h"
-#include "filter/magnetic_field.h"
+#include "runtime/magnetic_setup.h"
 #include "filter_fixtures.h"
 #include "tools/sim/simulator.h"
 
@@ -45,7 +45,7 @@ const sim::Simulation& van_150s() {
 TEST(Navigator, NoHeapAllocationPerSampleAfterAlignment) {
   const sim::Simulation& s = van_150s();
   const FilterConfig& cfg = s.config.filter;
-  const MagneticReference mag_ref = MagneticReference::from_config(cfg);
+  const MagneticReference mag_ref = runtime::magnetic_reference(cfg);
   Navigator nav(cfg, &mag_ref);
   std::size_t g = 0, m = 0;
   Solution sol;
@@ -102,7 +102,7 @@ bool same(const Solution& a, const Solution& b) {
 TEST(Navigator, SameSamplesGiveBitIdenticalSolutions) {
   const sim::Simulation& s = van_150s();
   const FilterConfig& cfg = s.config.filter;
-  const MagneticReference mag_ref = MagneticReference::from_config(cfg);
+  const MagneticReference mag_ref = runtime::magnetic_reference(cfg);
   Navigator c(cfg, &mag_ref), d(cfg, &mag_ref);
   std::size_t gc = 0, mc = 0, gd = 0, md = 0;
   long compared = 0, different = 0;
@@ -127,7 +127,7 @@ TEST(Navigator, ErrorFreeVanIsWithinMillimetresAndMillidegreesAfter120s) {
   sc.perfect = true;
   const sim::Simulation s = sim::simulate(sc, 1, 125.0);
   const FilterConfig& cfg = s.config.filter;
-  const MagneticReference mag_ref = MagneticReference::from_config(cfg);
+  const MagneticReference mag_ref = runtime::magnetic_reference(cfg);
   Navigator nav(cfg, &mag_ref);
   std::size_t g = 0, m = 0;
   const std::size_t k120 = index_at(s, 120.0);
@@ -168,7 +168,7 @@ TEST(Navigator, GpsThatStaysRejectedResetsThePositionToIt) {
   const double jump_m = 50.0;
   for (GpsSample& g : s.gps)
     if (g.t_ns >= s_to_ns(100.0)) g.lat_rad += jump_m / 6.37e6;
-  const MagneticReference ref = MagneticReference::from_config(s.config.filter);
+  const MagneticReference ref = runtime::magnetic_reference(s.config.filter);
   Navigator nav(s.config.filter, &ref);
   std::size_t gn = 0, mn = 0;
   NavStatus status_after_reset = NavStatus::Aligning;
@@ -205,7 +205,7 @@ struct CountingObserver : LinearizationObserver {
 // and a record per gated measurement (the NIS log).
 TEST(Navigator, HandsOutItsLinearizationAndUpdateRecords) {
   const sim::Simulation& s = van_150s();
-  const MagneticReference ref = MagneticReference::from_config(s.config.filter);
+  const MagneticReference ref = runtime::magnetic_reference(s.config.filter);
   Navigator nav(s.config.filter, &ref);
   CountingObserver obs;
   nav.set_observer(&obs);

@@ -60,8 +60,8 @@ TEST_P(Capture, PrintsTheExpectedEpochs) {
 INSTANTIATE_TEST_SUITE_P(Gps, Capture,
                          ::testing::Values("nmea_survey.nmea", "ubx_navpvt.ubx",
                                            "novatel_bestxyzb.gps", "mixed.bin"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& p) {
+                           std::string n = p.param;
                            for (char& c : n) {
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            }

@@ -11,7 +11,6 @@ namespace navd::test {
 namespace {
 
 using drv::gps::GpsClock;
-using drv::gps::kNsPerS;
 
 constexpr std::int64_t kGps0 = 1'480'000'000LL * kNsPerS;  // some GPS time in 2026
 constexpr std::int64_t kMono0 = 12'345'678'901'234LL;      // monotonic at kGps0

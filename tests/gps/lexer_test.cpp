@@ -127,7 +127,7 @@ TEST_P(LexerTable, GivesExactlyTheExpectedPacketsAndCounters) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, LexerTable, ::testing::Range<std::size_t>(0, cases().size()),
-                         [](const auto& info) { return std::string(cases()[info.param].name); });
+                         [](const auto& p) { return std::string(cases()[p.param].name); });
 
 // Bytes read at a wrong baud rate look like random bytes: all garbage, and
 // the packets after them still come out.

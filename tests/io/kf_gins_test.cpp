@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "tests/io/temp_file.h"
-#include "tools/io/input_format.h"
-#include "tools/io/kf_gins.h"
+#include "io/input_format.h"
+#include "io/kf_gins.h"
 
 namespace navd::io {
 namespace {

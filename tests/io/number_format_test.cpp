@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "tools/io/number_format.h"
+#include "io/number_format.h"
 
 namespace navd::io {
 namespace {

@@ -6,10 +6,10 @@
 #include <random>
 
 #include "tests/io/temp_file.h"
-#include "tools/io/gps_csv.h"
-#include "tools/io/imu_csv.h"
-#include "tools/io/mag_csv.h"
-#include "tools/io/nav_csv.h"
+#include "io/gps_csv.h"
+#include "io/imu_csv.h"
+#include "io/mag_csv.h"
+#include "io/nav_csv.h"
 
 namespace navd::io {
 namespace {

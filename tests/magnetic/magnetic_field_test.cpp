@@ -1,9 +1,12 @@
-#include "filter/magnetic_field.h"
+#include "runtime/magnetic_setup.h"
+
+#include "core/units.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -12,7 +15,6 @@
 namespace navd {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 const std::string kShippedDir = NAVD_SOURCE_DIR "/data/magnetic";
 
 struct WmmTestValue {
@@ -37,10 +39,10 @@ std::vector<WmmTestValue> read_test_values() {
   return rows;
 }
 
-Geodetic at(const WmmTestValue& v) { return {v.lat_deg * kDeg, v.lon_deg * kDeg, v.h_km * 1000.0}; }
+Geodetic at(const WmmTestValue& v) { return {v.lat_deg * kDegToRad, v.lon_deg * kDegToRad, v.h_km * 1000.0}; }
 
 TEST(MagneticReference, ReproducesNoaaWmm2025TestValues) {
-  const MagneticReference ref("wmm2025", kShippedDir);
+  const MagneticReference ref = runtime::load_magnetic_model("wmm2025", kShippedDir);
   const std::vector<WmmTestValue> rows = read_test_values();
   ASSERT_EQ(rows.size(), 12u);
   Eigen::Vector3d max_err = Eigen::Vector3d::Zero();
@@ -48,7 +50,7 @@ TEST(MagneticReference, ReproducesNoaaWmm2025TestValues) {
   for (const WmmTestValue& v : rows) {
     const Eigen::Vector3d B = ref.field_n_nT(at(v), v.year);
     const Eigen::Vector3d err = (B - Eigen::Vector3d(v.X, v.Y, v.Z)).cwiseAbs();
-    const double decl_err_deg = std::abs(ref.declination_rad(at(v), v.year) / kDeg - v.decl_deg);
+    const double decl_err_deg = std::abs(ref.declination_rad(at(v), v.year) / kDegToRad - v.decl_deg);
     EXPECT_LT(err.maxCoeff(), 0.15) << "year " << v.year << " h " << v.h_km << " km lat "
                                     << v.lat_deg << " lon " << v.lon_deg << ": " << B.transpose();
     EXPECT_LT(decl_err_deg, 0.01) << "lat " << v.lat_deg << " lon " << v.lon_deg;
@@ -61,7 +63,7 @@ TEST(MagneticReference, ReproducesNoaaWmm2025TestValues) {
 }
 
 TEST(MagneticReference, DipIsTheAngleOfTheFieldBelowHorizontal) {
-  const MagneticReference ref("wmm2025", kShippedDir);
+  const MagneticReference ref = runtime::load_magnetic_model("wmm2025", kShippedDir);
   for (const WmmTestValue& v : read_test_values()) {
     const double expected = std::atan2(v.Z, std::hypot(v.X, v.Y));
     EXPECT_NEAR(ref.dip_rad(at(v), v.year), expected, 1e-5) << "lat " << v.lat_deg;
@@ -71,8 +73,11 @@ TEST(MagneticReference, DipIsTheAngleOfTheFieldBelowHorizontal) {
   EXPECT_NEAR(declination_rad({1.0, -1.0, 5.0}), -M_PI / 4, 1e-15);
 }
 
-TEST(MagneticReference, DefaultSearchFindsTheShippedModel) {
-  const MagneticReference ref("wmm2025");
+// ctest gives every test NAVD_DATA_DIR = the build tree's share/navd, which
+// holds a copy of the shipped models, as an installed navd's prefix does.
+TEST(MagneticReference, DefaultSearchFindsTheShippedModelThroughNavdDataDir) {
+  ASSERT_NE(std::getenv("NAVD_DATA_DIR"), nullptr);
+  const MagneticReference ref = runtime::load_magnetic_model("wmm2025");
   EXPECT_FALSE(ref.is_fixed());
   EXPECT_THAT(ref.model_file(), testing::EndsWith("wmm2025.wmm"));
   EXPECT_DOUBLE_EQ(ref.min_year(), 2025.0);
@@ -80,8 +85,8 @@ TEST(MagneticReference, DefaultSearchFindsTheShippedModel) {
 }
 
 TEST(MagneticReference, ValidityRangeIsReported) {
-  const MagneticReference ref("wmm2025", kShippedDir);
-  const Geodetic g{45.0 * kDeg, 10.0 * kDeg, 100.0};
+  const MagneticReference ref = runtime::load_magnetic_model("wmm2025", kShippedDir);
+  const Geodetic g{45.0 * kDegToRad, 10.0 * kDegToRad, 100.0};
   EXPECT_TRUE(ref.in_range(g, 2025.0));
   EXPECT_TRUE(ref.in_range(g, 2030.0));
   EXPECT_FALSE(ref.in_range(g, 2024.99));
@@ -95,10 +100,10 @@ TEST(MagneticReference, ValidityRangeIsReported) {
 TEST(MagneticReference, FromConfigRejectsADateOutsideTheModel) {
   FilterConfig cfg;
   cfg.mag_model_dir = kShippedDir;
-  EXPECT_NO_THROW(MagneticReference::from_config(cfg));
+  EXPECT_NO_THROW(runtime::magnetic_reference(cfg));
   cfg.decimal_year = 2031.5;
   try {
-    MagneticReference::from_config(cfg);
+    runtime::magnetic_reference(cfg);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), testing::HasSubstr("2031.5"));
@@ -113,7 +118,7 @@ TEST(MagneticReference, FixedFieldIsTheSameEverywhere) {
   cfg.mag_fixed_field_n_nT = B_n;
   cfg.mag_model_name = "not_loaded_when_fixed";
   cfg.decimal_year = 1900.0;  // irrelevant to a fixed field
-  const MagneticReference ref = MagneticReference::from_config(cfg);
+  const MagneticReference ref = runtime::magnetic_reference(cfg);
   EXPECT_TRUE(ref.is_fixed());
   EXPECT_EQ(ref.model_file(), "");
   for (const Geodetic& g : {Geodetic{0.1, 0.2, 0.0}, Geodetic{-1.0, 3.0, 5000.0}}) {
@@ -128,30 +133,33 @@ TEST(MagneticReference, FixedFieldIsTheSameEverywhere) {
 }
 
 TEST(MagneticReference, MissingModelNamesTheModelAndEveryDirectoryTried) {
-  const std::vector<std::string> dirs = MagneticReference::search_dirs("");
-  ASSERT_GE(dirs.size(), 2u);
-  EXPECT_EQ(dirs[0], NAVD_MAGNETIC_DIR_INSTALL);
+  const std::vector<std::string> dirs = runtime::magnetic_model_dirs("");
+  ASSERT_GE(dirs.size(), 3u);
+  EXPECT_EQ(dirs[0], std::string(std::getenv("NAVD_DATA_DIR")) + "/magnetic");
+  EXPECT_THAT(dirs, testing::Contains(NAVD_MAGNETIC_DIR_INSTALL));
+  // An installed binary never looks into the source tree.
+  EXPECT_THAT(dirs, testing::Not(testing::Contains(kShippedDir)));
   try {
-    MagneticReference ref("igrf99");
+    MagneticReference ref = runtime::load_magnetic_model("igrf99");
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), testing::HasSubstr("\"igrf99\""));
     for (const std::string& d : dirs) EXPECT_THAT(e.what(), testing::HasSubstr(d));
   }
   try {
-    MagneticReference ref("wmm2025", "/nonexistent/models");
+    MagneticReference ref = runtime::load_magnetic_model("wmm2025", "/nonexistent/models");
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), testing::HasSubstr("/nonexistent/models"));
-    EXPECT_THAT(e.what(), testing::Not(testing::HasSubstr(NAVD_MAGNETIC_DIR_BUILD)));
+    EXPECT_THAT(e.what(), testing::Not(testing::HasSubstr(NAVD_MAGNETIC_DIR_INSTALL)));
   }
 }
 
 TEST(MagneticReference, EcefFieldIsTheNedFieldRotated) {
-  const MagneticReference ref("wmm2025", kShippedDir);
-  for (const Geodetic& g : {Geodetic{52.0 * kDeg, 4.0 * kDeg, 10.0},
-                            Geodetic{-33.9 * kDeg, 151.2 * kDeg, 50.0},
-                            Geodetic{0.0, -120.0 * kDeg, 3000.0}}) {
+  const MagneticReference ref = runtime::load_magnetic_model("wmm2025", kShippedDir);
+  for (const Geodetic& g : {Geodetic{52.0 * kDegToRad, 4.0 * kDegToRad, 10.0},
+                            Geodetic{-33.9 * kDegToRad, 151.2 * kDegToRad, 50.0},
+                            Geodetic{0.0, -120.0 * kDegToRad, 3000.0}}) {
     const Eigen::Vector3d B_n = ref.field_n_nT(g, 2027.0);
     const Eigen::Vector3d B_e = ref.field_e_nT(g, 2027.0);
     EXPECT_TRUE(B_e.isApprox(earth::C_n_e(g.lat_rad, g.lon_rad) * B_n, 1e-14));

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "filter/earth.h"
-#include "filter/magnetic_field.h"
+#include "runtime/magnetic_setup.h"
 #include "filter/rotation.h"
 #include "tools/sim/gps_model.h"
 #include "tools/sim/imu_model.h"
@@ -49,7 +49,7 @@ void expect_std(const Stats& s, double expected, double k = 4.0, double n_eff = 
 
 MagneticReference wmm() {
   FilterConfig c;
-  return MagneticReference::from_config(c);
+  return runtime::magnetic_reference(c);
 }
 
 TEST(ImuModel, WhiteNoiseMatchesArwAndVrw) {

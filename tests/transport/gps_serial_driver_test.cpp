@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "drivers/gps/gps_encode.h"
-#include "drivers/transport/gps_serial_driver.h"
+#include "drivers/gps/gps_serial_driver.h"
 #include "tests/transport/pty.h"
 #include "tests/transport/temp_dir.h"
 

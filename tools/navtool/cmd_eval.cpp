@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "tools/io/input_format.h"
-#include "tools/io/nav_csv.h"
+#include "io/input_format.h"
+#include "io/nav_csv.h"
 #include "tools/navtool/commands.h"
 #include "tools/post/eval.h"
 #include "tools/post/plot.h"

@@ -2,17 +2,17 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
-#include "filter/magnetic_field.h"
-#include "tools/io/input_format.h"
-#include "tools/io/mag_csv.h"
+#include "io/input_format.h"
+#include "io/mag_csv.h"
+#include "runtime/log_inputs.h"
+#include "runtime/magnetic_setup.h"
+#include "runtime/nis_log.h"
+#include "runtime/run_inputs.h"
+#include "runtime/solution_csv.h"
 #include "tools/navtool/commands.h"
-#include "tools/post/log_inputs.h"
-#include "tools/post/runner.h"
-#include "tools/post/solution_csv.h"
 
 namespace navd::tool {
 namespace {
@@ -29,11 +29,11 @@ void print_progress(double f) {
 }
 
 // The CSV (or KF-GINS) files.
-post::RunInputs read_files(const RunArgs& a) {
+runtime::RunInputs read_files(const RunArgs& a) {
   if (a.imu.empty() || a.gps.empty())
     throw CLI::ValidationError("--imu and --gps", "are required without --log");
   const io::InputFormat format = io::parse_input_format(a.format);
-  post::RunInputs in;
+  runtime::RunInputs in;
   auto imu = io::read_imu(a.imu, format);
   auto gps = io::read_gps(a.gps, format);
   in.imu = std::move(imu.data);
@@ -49,50 +49,43 @@ post::RunInputs read_files(const RunArgs& a) {
 
 // The navlog, through the drivers' decoders; the config defaults to the one
 // recorded in its header.
-post::RunInputs read_log(const RunArgs& a, NavdConfig& cfg) {
+runtime::RunInputs read_log(const RunArgs& a, NavdConfig& cfg) {
   if (!a.imu.empty() || !a.gps.empty() || !a.mag.empty())
     throw CLI::ValidationError("--log", "replaces --imu, --gps and --mag");
-  post::LogInputs log = post::read_log_inputs(cfg, a.log);
+  runtime::LogInputs log = runtime::read_log_inputs(cfg, a.log);
   std::cerr << log.summary;
   for (const std::string& w : log.warnings) std::cerr << "navtool run: " << a.log << ": " << w << "\n";
-  cfg = post::config_for_decoded(cfg, log.calibration);
+  cfg = runtime::config_for_decoded(cfg, log.calibration);
   return std::move(log.inputs);
 }
 
 int run(const RunArgs& a) {
   NavdConfig cfg = !a.config.empty() ? load_config(a.config)
-                   : !a.log.empty()  ? post::config_from_log(a.log)
+                   : !a.log.empty()  ? runtime::config_from_log(a.log)
                                      : throw CLI::ValidationError("--config", "is required without --log");
-  const post::RunInputs in = a.log.empty() ? read_files(a) : read_log(a, cfg);
+  const runtime::RunInputs in = a.log.empty() ? read_files(a) : read_log(a, cfg);
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off) {
     if (in.mag.empty())
       std::cerr << "navtool run: no magnetometer data (--mag): the magnetometer is not used\n";
-    ref = std::make_unique<MagneticReference>(MagneticReference::from_config(cfg.filter));
+    ref = std::make_unique<MagneticReference>(runtime::magnetic_reference(cfg.filter));
   }
 
   const StateLayout layout(cfg.filter.states);
-  post::SolutionCsvWriter out(a.out, layout, cfg.output.covariance,
+  runtime::SolutionCsvWriter out(a.out, layout, cfg.output.covariance,
                               "navtool run --config " + (a.config.empty() ? cfg.source : a.config));
-  std::unique_ptr<std::ofstream> nis;
-  if (!cfg.output.nis_log.empty()) {
-    nis = std::make_unique<std::ofstream>(cfg.output.nis_log);
-    if (!*nis) throw std::runtime_error(cfg.output.nis_log + ": cannot create the NIS log ([output] nis_log)");
-    *nis << "t_s,type,dim,nis,accepted\n";
-  }
-  post::RunOptions opt;
+  std::unique_ptr<runtime::NisLogWriter> nis;
+  if (!cfg.output.nis_log.empty()) nis = std::make_unique<runtime::NisLogWriter>(cfg.output.nis_log);
+  runtime::RunOptions opt;
   opt.until_s = a.until_s;
   if (isatty(STDERR_FILENO)) opt.progress = print_progress;
-  post::RunSinks sinks;
+  runtime::FeedSinks sinks;
   sinks.solution = [&](const Solution& s) { out.write(s); };
   if (nis)
-    sinks.update = [&](const UpdateRecord& u) {
-      *nis << ns_to_s(u.t_ns) << ',' << meas_type_name(u.type) << ',' << u.dim << ',' << u.nis << ','
-           << (u.accepted ? 1 : 0) << '\n';
-    };
-  const post::RunResult r = post::run_navigator(cfg, ref.get(), in, opt, sinks);
+    sinks.update = [&](const UpdateRecord& u) { nis->write(u); };
+  const runtime::FeedResult r = runtime::run_inputs(cfg, ref.get(), in, opt, sinks);
   out.close();
-  std::cerr << post::run_summary(r) << "\n";
+  std::cerr << runtime::run_summary(r) << "\n";
   return r.solutions > 0 ? 0 : 3;
 }
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/io/nav_table.h"
+#include "io/nav_table.h"
 
 namespace navd::post {
 

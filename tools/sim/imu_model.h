@@ -3,15 +3,15 @@
 //   b_a(t) = b_a,turn-on + b_a,GM(t) + b_T(T(t)),   b_g(t) = b_g,turn-on + b_g,GM(t),
 // first-order Gauss-Markov bias instability (exact discretisation), white
 // noise of sigma ARW/sqrt(dt) and VRW/sqrt(dt) per sample, the thermal bias
-// of filter/thermal_model.h at the true temperature, and temperature-sensor
+// of core/thermal_model.h at the true temperature, and temperature-sensor
 // readings (true temperature plus white noise).
 #pragma once
 
 #include <cstdint>
 
 #include "filter/imu_error_model.h"
-#include "filter/samples.h"
-#include "filter/thermal_model.h"
+#include "core/samples.h"
+#include "core/thermal_model.h"
 #include "tools/sim/random.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/trajectory.h"

@@ -9,7 +9,7 @@
 #include <cstdint>
 
 #include "filter/magnetic_field.h"
-#include "filter/samples.h"
+#include "core/samples.h"
 #include "tools/sim/random.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/trajectory.h"

@@ -91,7 +91,7 @@ void add_gps(const Simulation& sim, Collector& out) {
   // The top of every GPS second: gps0 is whole, so at whole simulation seconds.
   const auto line = static_cast<std::uint32_t>(sim.config.devices.gps_pps.line);
   drv::encode_gpio(line, c.pps_rising, bytes);
-  for (std::int64_t t = 0; t <= sim.gps.back().t_rx_ns; t += drv::gps::kNsPerS)
+  for (std::int64_t t = 0; t <= sim.gps.back().t_rx_ns; t += kNsPerS)
     out.add(t, c.pps_stream, RecordKind::GpioEdge, bytes);
 }
 

@@ -57,7 +57,7 @@ struct ImuLevels {
 
 /// Accelerometer temperatures: T(t) = initial + warmup (1 - exp(-t/tau)), the
 /// same on all three axes, read by sensors with white noise; the thermal bias
-/// is b_T = sum_k c_k (T - reference)^k per axis (filter/thermal_model.h).
+/// is b_T = sum_k c_k (T - reference)^k per axis (core/thermal_model.h).
 struct TemperatureLevels {
   double initial_C = 20.0;
   double warmup_C = 0.0;

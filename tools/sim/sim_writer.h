@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/io/nav_table.h"
+#include "io/nav_table.h"
 #include "tools/sim/simulator.h"
 
 namespace navd::sim {

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "filter/earth.h"
-#include "filter/magnetic_field.h"
+#include "runtime/magnetic_setup.h"
 #include "filter/rotation.h"
 #include "tools/sim/gps_model.h"
 #include "tools/sim/imu_model.h"
@@ -105,7 +105,7 @@ Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duratio
   reference_cfg.decimal_year = scenario.decimal_year;
   ImuModel imu(scenario.imu, scenario.temperature, scenario.perfect, seed);
   GpsModel gps(scenario.gps, scenario.perfect, seed);
-  MagModel mag(scenario.mag, scenario.perfect, MagneticReference::from_config(reference_cfg),
+  MagModel mag(scenario.mag, scenario.perfect, runtime::magnetic_reference(reference_cfg),
                scenario.decimal_year, seed);
   sim.mag_model_error_n_nT = mag.model_error_n_nT();
   sim.config = make_config(scenario, imu, mag);

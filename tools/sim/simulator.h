@@ -11,7 +11,7 @@
 #include "config/config_loader.h"
 #include "drivers/imu/calibration.h"
 #include "filter/imu_error_model.h"
-#include "filter/samples.h"
+#include "core/samples.h"
 #include "filter/strapdown.h"
 #include "tools/sim/scenario.h"
 

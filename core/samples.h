@@ -1,0 +1,50 @@
+// The measurement samples the filter consumes. Times are time of validity on
+// one monotonic time base, in integer nanoseconds, so that equal inputs give
+// bit-equal runs; units are SI.
+#pragma once
+
+#include <Eigen/Dense>
+#include <cstdint>
+
+#include "core/time.h"
+
+namespace navd {
+
+/// One IMU sample in the body (accelerometer triad) frame, forward-right-down.
+/// As rates: w_ib_b_radps and f_b_mps2 are the instantaneous outputs at t_ns.
+/// As increments: dtheta_b_rad and dv_b_mps integrate over (t_prev, t_ns].
+/// Both are the sensor's raw outputs, before the filter's error model is applied.
+struct ImuSample {
+  std::int64_t t_ns = 0;
+  Eigen::Vector3d w_ib_b_radps = Eigen::Vector3d::Zero();  // or delta-angle (rad)
+  Eigen::Vector3d f_b_mps2 = Eigen::Vector3d::Zero();      // or delta-velocity (m/s)
+  bool increments = false;
+  bool has_temperature = false;
+  Eigen::Vector3d temp_a_C = Eigen::Vector3d::Zero();  // accelerometer temperature sensors
+};
+
+/// GPS fix quality, numbered as in the gps.csv `fix` column.
+enum class GpsFix : int { None = 0, Single = 1, Differential = 2, RtkFixed = 4, RtkFloat = 5 };
+
+/// A GPS position/velocity solution of the antenna at its time of validity.
+struct GpsSample {
+  std::int64_t t_ns = 0;     // time of validity
+  std::int64_t t_rx_ns = 0;  // arrival time (== t_ns when unknown)
+  double lat_rad = 0.0, lon_rad = 0.0, h_m = 0.0;
+  Eigen::Vector3d v_n_mps = Eigen::Vector3d::Zero();      // NED
+  Eigen::Vector3d sigma_r_n_m = Eigen::Vector3d::Ones();  // NED one-sigma
+  double sigma_v_mps = 0.1;
+  bool has_velocity = true;
+  // False when the receiver gives speed and course only (NMEA): v_n_mps.z()
+  // is then 0 and unknown, and only the horizontal velocity is fused.
+  bool has_vertical_velocity = true;
+  GpsFix fix = GpsFix::Single;
+};
+
+/// A three-axis magnetometer reading in the magnetometer's own axes (nT).
+struct MagSample {
+  std::int64_t t_ns = 0;
+  Eigen::Vector3d B_m_nT = Eigen::Vector3d::Zero();
+};
+
+}  // namespace navd

@@ -1,0 +1,54 @@
+// solution.csv (docs/formats.md) from the navigator's solutions: the
+// navigation columns, their sigmas, the status, every estimated sensor
+// parameter with its sigma, and on request the NED covariance of position,
+// velocity and attitude.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "filter/solution.h"
+#include "io/csv_writer.h"
+#include "io/nav_table.h"
+
+namespace navd::runtime {
+
+/// Column names of the estimated sensor parameters of a layout (sensor
+/// states only), named as in truth_sensors.csv.
+std::vector<std::string> parameter_columns(const StateLayout& L);
+
+/// The columns of solution.csv for a layout.
+std::vector<std::string> solution_columns(const StateLayout& L, bool covariance);
+
+/// The row of solution_columns() for one solution (degrees at this edge).
+void solution_row(const Solution& s, const StateLayout& L, bool covariance, std::vector<double>& row);
+
+/// Collects solutions as a table of solution_columns(), for evaluation in-process.
+class SolutionTable {
+ public:
+  SolutionTable(const StateLayout& L, bool covariance);
+  void add(const Solution& s);
+  const io::NavTable& table() const { return table_; }
+
+ private:
+  StateLayout L_;
+  bool covariance_;
+  io::NavTable table_;
+  std::vector<double> row_;
+};
+
+class SolutionCsvWriter {
+ public:
+  SolutionCsvWriter(const std::string& path, const StateLayout& L, bool covariance, const std::string& comment);
+  void write(const Solution& s);
+  void close() { out_.close(); }
+
+ private:
+  StateLayout L_;
+  bool covariance_;
+  io::CsvWriter out_;
+  std::vector<double> row_;
+};
+
+}  // namespace navd::runtime
