@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "bench/filter_fixture.h"
 
 #include <stdexcept>
@@ -8,14 +9,13 @@
 namespace navd::bench {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // Initial one-sigma of each block (one value for all its elements).
 double initial_sigma(const FilterConfig& c, Block b) {
   switch (b) {
     case Block::Pos: return 0.05;
     case Block::Vel: return 0.02;
-    case Block::Att: return 0.2 * kDeg;
+    case Block::Att: return 0.2 * kDegToRad;
     case Block::AccelBias: return c.imu.accel_bias_sigma_mps2;
     case Block::GyroBias: return c.imu.gyro_bias_sigma_radps;
     case Block::AccelScale: return c.imu.accel_scale_sigma;
@@ -53,14 +53,14 @@ FilterConfig config_with_states(int n) {
 
 FilterFixture::FilterFixture(const FilterConfig& c)
     : cfg(c), L(c.states), imu(c.imu, L), prop(c, L), dt_s(1.0 / c.imu.rate_hz) {
-  const Geodetic site{52.0 * kDeg, 4.37 * kDeg, 45.0};
+  const Geodetic site{52.0 * kDegToRad, 4.37 * kDegToRad, 45.0};
   const Eigen::Matrix3d C_n_e = earth::C_n_e(site.lat_rad, site.lon_rad);
-  const double yaw = 30.0 * kDeg;
+  const double yaw = 30.0 * kDegToRad;
   x.nav.r_e_m = earth::geodetic_to_ecef(site);
   x.nav.v_e_mps = C_n_e * Eigen::Vector3d(10.0 * std::cos(yaw), 10.0 * std::sin(yaw), 0.0);
-  x.nav.q_b_e = Eigen::Quaterniond(C_n_e * euler_to_C_b_n(0.5 * kDeg, -1.0 * kDeg, yaw));
+  x.nav.q_b_e = Eigen::Quaterniond(C_n_e * euler_to_C_b_n(0.5 * kDegToRad, -1.0 * kDegToRad, yaw));
   x.imu.b_a_mps2 = Eigen::Vector3d(2e-3, -1e-3, 5e-3);
-  x.imu.b_g_radps = Eigen::Vector3d(1.0, -0.5, 0.8) * (kDeg / 3600.0);
+  x.imu.b_g_radps = Eigen::Vector3d(1.0, -0.5, 0.8) * (kDegToRad / 3600.0);
   x.imu.s_a = Eigen::Vector3d(50e-6, -30e-6, 20e-6);
   x.temp_a_C = Eigen::Vector3d(25.0, 25.5, 24.8);
   x.lever_arm_b_m = Eigen::Vector3d(0.5, 0.0, -1.5);  // the van's GPS antenna

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "config/config_loader.h"
 
 namespace navd::config_detail {
@@ -28,12 +29,12 @@ struct Unit {
 
 constexpr Unit kSI{};
 constexpr Unit kDeg{M_PI, 180.0};                         // deg -> rad
-constexpr Unit kDegPerSqrtH{M_PI / 180.0 / 60.0};         // deg/sqrt(h) -> rad/sqrt(s)
-constexpr Unit kDegPerH{M_PI / 180.0 / 3600.0};           // deg/h -> rad/s
-constexpr Unit kDegPerHPerSqrtH{M_PI / 180.0 / 3600.0 / 60.0};  // deg/h/sqrt(h) -> rad/s/sqrt(s)
+constexpr Unit kDegPerSqrtH{kDegToRad / 60.0}; // deg/sqrt(h) -> rad/sqrt(s)
+constexpr Unit kDegPerH{kDegToRad / 3600.0}; // deg/h -> rad/s
+constexpr Unit kDegPerHPerSqrtH{kDegToRad / 3600.0 / 60.0};  // deg/h/sqrt(h) -> rad/s/sqrt(s)
 constexpr Unit kPerSqrtH{1.0, 60.0};                      // x/sqrt(h) -> x/sqrt(s)
-constexpr Unit kMilliG{9.80665e-3};                       // mg -> m/s^2
-constexpr Unit kMilliGPerSqrtH{9.80665e-3 / 60.0};        // mg/sqrt(h) -> m/s^2/sqrt(s)
+constexpr Unit kMilliG{kMilliG_mps2};                 // mg -> m/s^2
+constexpr Unit kMilliGPerSqrtH{kMilliG_mps2 / 60.0};  // mg/sqrt(h) -> m/s^2/sqrt(s)
 constexpr Unit kMicro{1.0, 1e6};                          // ppm, urad -> 1, rad
 constexpr Unit kMicroPerSqrtH{1.0, 6e7};                  // ppm/sqrt(h) -> 1/sqrt(s)
 

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "filter/alignment.h"
 
 #include "filter/earth.h"
@@ -79,11 +80,10 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
   if (!gps_fresh) {
     if (!a.has_initial_position) return false;
     // No fix: a static start at the configured position, as if from a fix.
-    constexpr double kDeg = M_PI / 180.0;
-    gps_ = GpsSample{};
+        gps_ = GpsSample{};
     gps_.t_ns = t_ns;
-    gps_.lat_rad = a.initial_position_deg_deg_m.x() * kDeg;
-    gps_.lon_rad = a.initial_position_deg_deg_m.y() * kDeg;
+    gps_.lat_rad = a.initial_position_deg_deg_m.x() * kDegToRad;
+    gps_.lon_rad = a.initial_position_deg_deg_m.y() * kDegToRad;
     gps_.h_m = a.initial_position_deg_deg_m.z();
     gps_.has_velocity = false;
   }

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <string>
 
+#include "core/units.h"
 #include "core/thermal_model.h"
 
 namespace navd {
@@ -40,8 +41,8 @@ struct ImuConfig {
   // Initial one-sigma of the sensor-error states and their process noise:
   // for a random walk the rate (unit/sqrt(s)); for Gauss-Markov the
   // steady-state sigma (unit).
-  double accel_bias_sigma_mps2 = 1e-3 * 9.80665;
-  double accel_bias_process = 0.01 * (9.80665e-3 / 60.0);  // 0.01 mg/sqrt(h)
+  double accel_bias_sigma_mps2 = 1e-3 * kG0_mps2;
+  double accel_bias_process = 0.01 * (kMilliG_mps2 / 60.0);  // 0.01 mg/sqrt(h)
   double gyro_bias_sigma_radps = 1.0 * M_PI / 180.0 / 3600.0;
   double gyro_bias_process = 0.01 * (M_PI / 180.0 / 3600.0 / 60.0);  // 0.01 deg/h/sqrt(h)
   double accel_scale_sigma = 1e-4;

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "io/gps_csv.h"
 
 #include <cmath>
@@ -12,7 +13,6 @@ namespace {
 const std::vector<std::string> kRequired = {
     "t_s",       "lat_deg",   "lon_deg",   "h_m",        "vn_mps", "ve_mps",
     "vd_mps",    "sigma_n_m", "sigma_e_m", "sigma_d_m", "sigma_v_mps"};
-constexpr double kRadToDeg = 180.0 / M_PI;
 }  // namespace
 
 std::vector<std::string> gps_columns() {

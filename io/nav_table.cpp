@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "io/nav_table.h"
 
 #include <algorithm>
@@ -6,7 +7,6 @@
 
 namespace navd::io {
 namespace {
-constexpr double kDegToRad = M_PI / 180.0;
 }  // namespace
 
 const std::vector<std::string>& nav_columns() {

@@ -1,10 +1,10 @@
+#include "core/units.h"
 #include "io/sample_rows.h"
 
 #include <cmath>
 
 namespace navd::io::detail {
 namespace {
-constexpr double kDegToRad = M_PI / 180.0;
 
 bool vec3(RowParser& row, const Index3& idx, Eigen::Vector3d& v) {
   return row.number(idx[0], v.x()) && row.number(idx[1], v.y()) && row.number(idx[2], v.z());

@@ -57,6 +57,10 @@ void solution_row(const Solution& s, const StateLayout& L, bool covariance, std:
       for (int j = i; j < 9; ++j) row.push_back(s.P_nav_n(i, j));
 }
 
+std::string solution_comment(const std::string& config_path, const std::string& navlog_path) {
+  return (navlog_path.empty() ? std::string() : "navlog " + navlog_path + ", ") + "config " + config_path;
+}
+
 SolutionTable::SolutionTable(const StateLayout& L, bool covariance)
     : L_(L), covariance_(covariance), table_(solution_columns(L, covariance)) {}
 

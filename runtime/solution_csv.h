@@ -38,6 +38,11 @@ class SolutionTable {
   std::vector<double> row_;
 };
 
+/// The comment line of solution.csv: where the solution came from, the same
+/// for every program that computes it from the same inputs ("navlog LOG,
+/// config CONFIG" or "config CONFIG").
+std::string solution_comment(const std::string& config_path, const std::string& navlog_path = "");
+
 class SolutionCsvWriter {
  public:
   SolutionCsvWriter(const std::string& path, const StateLayout& L, bool covariance, const std::string& comment);

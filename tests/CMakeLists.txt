@@ -10,7 +10,7 @@ function(navd_add_test name)
     set(T_TIMEOUT 600)
   endif()
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} navtestsupport GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     NAVD_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
     NAVD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

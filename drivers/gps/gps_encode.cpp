@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "drivers/gps/gps_encode.h"
 
 #include <algorithm>
@@ -17,7 +18,6 @@
 namespace navd::drv::gps {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kMpsToKnot = 3600.0 / 1852.0;
 
 // UTC of an epoch as date and centiseconds of the day (NMEA's resolution).

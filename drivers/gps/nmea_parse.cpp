@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "drivers/gps/nmea_parse.h"
 
 #include <charconv>
@@ -7,7 +8,6 @@
 namespace navd::drv::gps {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kKnotToMps = 1852.0 / 3600.0;
 constexpr int kMaxFields = 32;
 

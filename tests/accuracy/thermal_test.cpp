@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "core/units.h"
 #include "tests/accuracy/drive.h"
 #include "tools/sim/scenario.h"
 
@@ -53,9 +54,9 @@ TEST(Thermal, TemperatureStatesReduceAccelerometerBiasAndTiltErrors) {
   const Drive d_off = run_drive(sim, off, 120.0);
   const ThermalFigures f_on = figures(sim, on, d_on, true);
   const ThermalFigures f_off = figures(sim, off, d_off, false);
-  std::cout << "temperature states on:  accel bias error RMS " << f_on.bias_rms_mps2 / 9.80665e-3
+  std::cout << "temperature states on:  accel bias error RMS " << f_on.bias_rms_mps2 / kMilliG_mps2
             << " mg, roll/pitch RMS " << f_on.roll_pitch_rms_deg << " deg\n"
-            << "temperature states off: accel bias error RMS " << f_off.bias_rms_mps2 / 9.80665e-3
+            << "temperature states off: accel bias error RMS " << f_off.bias_rms_mps2 / kMilliG_mps2
             << " mg, roll/pitch RMS " << f_off.roll_pitch_rms_deg << " deg\n";
   EXPECT_LT(f_on.bias_rms_mps2, f_off.bias_rms_mps2);
   EXPECT_LT(f_on.roll_pitch_rms_deg, f_off.roll_pitch_rms_deg);

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "config/config_loader.h"
 
 #include <gmock/gmock.h>
@@ -17,7 +18,6 @@ using testing::ElementsAreArray;
 using testing::IsEmpty;
 
 const std::string kReference = NAVD_SOURCE_DIR "/config/navd.toml";
-constexpr double kDeg = M_PI / 180.0;
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
@@ -194,7 +194,7 @@ NavdConfig non_default() {
   f.constraints.static_accel_std_mps2 = 0.03;
   f.constraints.static_gyro_std_radps = 0.004;
   f.constraints.static_gps_speed_mps = 0.1;
-  f.constraints.static_rate_radps = 0.02 * kDeg;
+  f.constraints.static_rate_radps = 0.02 * kDegToRad;
   f.constraints.static_max_speed_mps = 0.25;
   f.align.mode = AlignMode::InMotion;
   f.align.static_duration_s = 20.0;
@@ -313,8 +313,8 @@ static_gyro_std_deg_per_s = 0.5
 roll_pitch_sigma_deg = 1
 )", "units.toml");
   const ImuConfig& imu = c.filter.imu;
-  const double deg_per_h = kDeg / 3600.0, g = 9.80665;
-  EXPECT_DOUBLE_EQ(imu.gyro_arw_rad_per_sqrts, 0.15 * kDeg / 60.0);
+  const double deg_per_h = kDegToRad / 3600.0, g = kG0_mps2;
+  EXPECT_DOUBLE_EQ(imu.gyro_arw_rad_per_sqrts, 0.15 * kDegToRad / 60.0);
   EXPECT_DOUBLE_EQ(imu.accel_vrw_mps_per_sqrts, 0.06 / 60.0);
   EXPECT_DOUBLE_EQ(imu.gyro_bias_sigma_radps, 3.0 * deg_per_h);
   EXPECT_DOUBLE_EQ(imu.gyro_bias_process, 0.02 * deg_per_h / 60.0);  // random walk per sqrt(h)
@@ -323,14 +323,14 @@ roll_pitch_sigma_deg = 1
   EXPECT_DOUBLE_EQ(imu.accel_scale_sigma, 3e-4);
   EXPECT_DOUBLE_EQ(imu.gyro_misalign_sigma, 5e-5);
   EXPECT_DOUBLE_EQ(imu.param_process, 6e-6 / 60.0);
-  EXPECT_TRUE(imu.C_b_v.isApprox(euler_to_C_b_n(10 * kDeg, -20 * kDeg, 30 * kDeg), 1e-15));
+  EXPECT_TRUE(imu.C_b_v.isApprox(euler_to_C_b_n(10 * kDegToRad, -20 * kDegToRad, 30 * kDegToRad), 1e-15));
   // 90 deg yaw: magnetometer x along body y.
   EXPECT_TRUE((c.filter.mag.C_m_b * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
-  EXPECT_DOUBLE_EQ(c.filter.mag.heading_sigma_rad, 4 * kDeg);
-  EXPECT_DOUBLE_EQ(c.filter.mag.dip_gate_rad, 5 * kDeg);
+  EXPECT_DOUBLE_EQ(c.filter.mag.heading_sigma_rad, 4 * kDegToRad);
+  EXPECT_DOUBLE_EQ(c.filter.mag.dip_gate_rad, 5 * kDegToRad);
   EXPECT_DOUBLE_EQ(c.filter.constraints.zaru_sigma_radps, 36 * deg_per_h);
-  EXPECT_DOUBLE_EQ(c.filter.constraints.static_gyro_std_radps, 0.5 * kDeg);
-  EXPECT_DOUBLE_EQ(c.filter.align.roll_pitch_sigma_rad, kDeg);
+  EXPECT_DOUBLE_EQ(c.filter.constraints.static_gyro_std_radps, 0.5 * kDegToRad);
+  EXPECT_DOUBLE_EQ(c.filter.align.roll_pitch_sigma_rad, kDegToRad);
 }
 
 TEST(ConfigLoader, GaussMarkovProcessIsASteadyStateSigmaInTheBiasUnit) {
@@ -341,8 +341,8 @@ gyro_bias_process_deg_per_h = 0.02
 accel_bias_process_mg = 0.05
 )", "gm.toml");
   EXPECT_EQ(c.filter.imu.bias_process, BiasProcess::GaussMarkov);
-  EXPECT_DOUBLE_EQ(c.filter.imu.gyro_bias_process, 0.02 * kDeg / 3600.0);
-  EXPECT_DOUBLE_EQ(c.filter.imu.accel_bias_process, 0.05e-3 * 9.80665);
+  EXPECT_DOUBLE_EQ(c.filter.imu.gyro_bias_process, 0.02 * kDegToRad / 3600.0);
+  EXPECT_DOUBLE_EQ(c.filter.imu.accel_bias_process, 0.05e-3 * kG0_mps2);
 }
 
 TEST(ConfigLoader, OptionalThermalModelAndFixedField) {

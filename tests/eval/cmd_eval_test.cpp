@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tests/io/temp_file.h"
+#include "tests/support/temp_file.h"
 
 namespace {
 

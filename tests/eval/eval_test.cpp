@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "core/units.h"
 #include "filter/earth.h"
 #include "filter/rotation.h"
 #include "io/nav_table.h"
@@ -10,7 +11,6 @@
 
 namespace navd::post {
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 
 struct State {
   double t_s;
@@ -23,9 +23,9 @@ struct State {
 State truth_state(double t_s) {
   State s;
   s.t_s = t_s;
-  s.pos = {(45.0 + 1e-5 * t_s) * kDeg, (7.0 + 2e-5 * t_s) * kDeg, 300.0 + 0.1 * t_s};
+  s.pos = {(45.0 + 1e-5 * t_s) * kDegToRad, (7.0 + 2e-5 * t_s) * kDegToRad, 300.0 + 0.1 * t_s};
   s.v_n = {1.1, 1.6, -0.1};
-  s.C_b_n = euler_to_C_b_n(2.0 * kDeg * std::sin(0.1 * t_s), -1.0 * kDeg, wrap_pi(0.05 * t_s + 3.0));
+  s.C_b_n = euler_to_C_b_n(2.0 * kDegToRad * std::sin(0.1 * t_s), -1.0 * kDegToRad, wrap_pi(0.05 * t_s + 3.0));
   return s;
 }
 
@@ -40,8 +40,8 @@ std::vector<std::string> columns(bool sigma, bool covariance) {
 }
 
 std::vector<double> nav_row(const State& s) {
-  const Eigen::Vector3d rpy = C_b_n_to_euler(s.C_b_n) / kDeg;
-  return {s.t_s,    s.pos.lat_rad / kDeg, s.pos.lon_rad / kDeg, s.pos.h_m, s.v_n.x(), s.v_n.y(),
+  const Eigen::Vector3d rpy = C_b_n_to_euler(s.C_b_n) / kDegToRad;
+  return {s.t_s,    s.pos.lat_rad / kDegToRad, s.pos.lon_rad / kDegToRad, s.pos.h_m, s.v_n.x(), s.v_n.y(),
           s.v_n.z(), rpy.x(),             rpy.y(),              rpy.z()};
 }
 
@@ -70,7 +70,7 @@ TEST(Evaluate, ConstantOffsetsGiveTheirRmsAndMax) {
     State s = perturbed(truth_state(truth.t_s(r)), {1.0, 0.0, 0.0}, {0.0, -0.2, 0.0},
                         Eigen::Vector3d::Zero());
     std::vector<double> row = nav_row(s);
-    row[9] = wrap_pi((row[9] - 0.5) * kDeg) / kDeg;  // heading -0.5 deg, wrapped as files hold it
+    row[9] = wrap_pi((row[9] - 0.5) * kDegToRad) / kDegToRad;  // heading -0.5 deg, wrapped as files hold it
     sol.add_row(row);
   }
   const EvalResult res = evaluate(truth, sol, 0.0);
@@ -130,7 +130,7 @@ EvalResult nees_run(double claimed_scale) {
   std::normal_distribution<double> n;
   const io::NavTable truth = truth_table(10.0, 600.0);
   io::NavTable sol(columns(true, true));
-  const double scale[3] = {2.0, 0.05, 0.5 * kDeg};
+  const double scale[3] = {2.0, 0.05, 0.5 * kDegToRad};
   for (std::size_t r = 0; r < truth.rows(); ++r) {
     Eigen::Matrix<double, 9, 9> P = Eigen::Matrix<double, 9, 9>::Zero();
     Eigen::Vector3d e[3];
@@ -141,7 +141,7 @@ EvalResult nees_run(double claimed_scale) {
     }
     std::vector<double> row = nav_row(perturbed(truth_state(truth.t_s(r)), e[0], e[1], e[2]));
     for (int i = 0; i < 6; ++i) row.push_back(std::sqrt(P(i, i)));
-    for (int i = 6; i < 9; ++i) row.push_back(std::sqrt(P(i, i)) / kDeg);
+    for (int i = 6; i < 9; ++i) row.push_back(std::sqrt(P(i, i)) / kDegToRad);
     for (int i = 0; i < 9; ++i) {
       for (int j = i; j < 9; ++j) row.push_back(P(i, j));
     }

@@ -10,7 +10,6 @@
 namespace navd {
 namespace {
 
-using test::kDeg;
 
 std::vector<Geodetic> test_points() {
   std::vector<Geodetic> pts;
@@ -18,7 +17,7 @@ std::vector<Geodetic> test_points() {
        {-90.0, -89.999, -67.3, -45.0, -12.5, 0.0, 0.001, 23.4, 52.0116, 78.9, 89.9999, 90.0})
     for (double lon : {-180.0, -135.0, -0.5, 0.0, 4.3571, 90.0, 179.999})
       for (double h : {-1000.0, 0.0, 45.0, 8848.0, 35786e3 / 100.0, 1e6})
-        pts.push_back({lat * kDeg, lon * kDeg, h});
+        pts.push_back({lat * kDegToRad, lon * kDegToRad, h});
   return pts;
 }
 
@@ -29,11 +28,11 @@ TEST(Earth, GeodeticEcefRoundTripAtPolesEquatorAndHeights) {
     const Geodetic b = earth::ecef_to_geodetic(r);
     const Eigen::Vector3d r2 = earth::geodetic_to_ecef(b);
     worst_m = std::max({worst_m, (r2 - r).norm(), std::fabs(b.h_m - g.h_m)});
-    EXPECT_LT((r2 - r).norm(), 5e-9) << g.lat_rad / kDeg << " " << g.lon_rad / kDeg << " " << g.h_m;
+    EXPECT_LT((r2 - r).norm(), 5e-9) << g.lat_rad / kDegToRad << " " << g.lon_rad / kDegToRad << " " << g.h_m;
     EXPECT_NEAR(b.h_m, g.h_m, 5e-9);
     EXPECT_NEAR(b.lat_rad, g.lat_rad, 1e-12);
     worst_rad = std::max(worst_rad, std::fabs(b.lat_rad - g.lat_rad));
-    if (std::fabs(g.lat_rad) < 89.9 * kDeg) {  // longitude is arbitrary at the poles
+    if (std::fabs(g.lat_rad) < 89.9 * kDegToRad) {  // longitude is arbitrary at the poles
       EXPECT_NEAR(wrap_pi(b.lon_rad - g.lon_rad), 0.0, 1e-12);
       worst_rad = std::max(worst_rad, std::fabs(wrap_pi(b.lon_rad - g.lon_rad)));
     }
@@ -57,7 +56,7 @@ TEST(Earth, GeodeticToEcefMatchesClosedFormWgs84) {
 // down against the derivative with respect to height (the ellipsoid normal).
 TEST(Earth, CneIsOrthonormalWithColumnsNorthEastDown) {
   for (const Geodetic& g : test_points()) {
-    if (std::fabs(g.lat_rad) > 89.99 * kDeg) continue;  // east is undefined at the poles
+    if (std::fabs(g.lat_rad) > 89.99 * kDegToRad) continue;  // east is undefined at the poles
     const Eigen::Matrix3d C = earth::C_n_e(g.lat_rad, g.lon_rad);
     EXPECT_LT((C.transpose() * C - Eigen::Matrix3d::Identity()).norm(), 1e-15 * 4);
     EXPECT_NEAR(C.determinant(), 1.0, 1e-15 * 4);
@@ -69,10 +68,10 @@ TEST(Earth, CneIsOrthonormalWithColumnsNorthEastDown) {
           earth::geodetic_to_ecef({g.lat_rad - dlat, g.lon_rad - dlon, g.h_m - dh});
       return Eigen::Vector3d((p - m).normalized());
     };
-    EXPECT_LT((C.col(0) - d(h, 0, 0)).norm(), 1e-8) << g.lat_rad / kDeg << " " << g.lon_rad / kDeg;
-    EXPECT_LT((C.col(1) - d(0, h, 0)).norm(), 1e-8) << g.lat_rad / kDeg << " " << g.lon_rad / kDeg;
+    EXPECT_LT((C.col(0) - d(h, 0, 0)).norm(), 1e-8) << g.lat_rad / kDegToRad << " " << g.lon_rad / kDegToRad;
+    EXPECT_LT((C.col(1) - d(0, h, 0)).norm(), 1e-8) << g.lat_rad / kDegToRad << " " << g.lon_rad / kDegToRad;
     EXPECT_LT((C.col(2) + d(0, 0, 1.0)).norm(), 1e-8)
-        << g.lat_rad / kDeg << " " << g.lon_rad / kDeg;
+        << g.lat_rad / kDegToRad << " " << g.lon_rad / kDegToRad;
   }
 }
 
@@ -106,7 +105,7 @@ TEST(Earth, GravityGradientMatchesNumericalDerivativeOfGravity) {
     }
     const double rel = (earth::gravity_gradient_e(r) - Gn).norm() / Gn.norm();
     worst = std::max(worst, rel);
-    EXPECT_LT(rel, 7.5e-3) << g.lat_rad / kDeg << " " << g.lon_rad / kDeg << " " << g.h_m;
+    EXPECT_LT(rel, 7.5e-3) << g.lat_rad / kDegToRad << " " << g.lon_rad / kDegToRad << " " << g.h_m;
   }
   std::printf("[ gravity gradient ] worst relative error %.2e\n", worst);
 }

@@ -6,6 +6,7 @@
 #include <functional>
 #include <random>
 
+#include "core/units.h"
 #include "filter/earth.h"
 #include "filter/filter_config.h"
 #include "filter/filter_state.h"
@@ -13,7 +14,6 @@
 
 namespace navd::test {
 
-constexpr double kDeg = M_PI / 180.0;
 
 /// Every optional block on: the 40-state filter.
 inline StateSelection all_states() {
@@ -53,15 +53,15 @@ inline FilterState realistic_state(unsigned seed = 1) {
     return Eigen::Vector3d(s * n01(rng), s * n01(rng), s * n01(rng));
   };
   FilterState x;
-  const Geodetic delft{52.0116 * kDeg, 4.3571 * kDeg, 45.0};
+  const Geodetic delft{52.0116 * kDegToRad, 4.3571 * kDegToRad, 45.0};
   x.nav.t_ns = 1'000'000'000;
   x.nav.r_e_m = earth::geodetic_to_ecef(delft);
   const Eigen::Matrix3d C_n_e = earth::C_n_e(delft.lat_rad, delft.lon_rad);
   x.nav.v_e_mps = C_n_e * Eigen::Vector3d(7.0, 7.0, 0.3).normalized() * 10.0;
-  const Eigen::Matrix3d C_b_n = euler_to_C_b_n(4.0 * kDeg, -7.0 * kDeg, 135.0 * kDeg);
+  const Eigen::Matrix3d C_b_n = euler_to_C_b_n(4.0 * kDegToRad, -7.0 * kDegToRad, 135.0 * kDegToRad);
   x.nav.q_b_e = Eigen::Quaterniond(C_n_e * C_b_n).normalized();
   x.imu.b_a_mps2 = rnd3(5e-3);
-  x.imu.b_g_radps = rnd3(5.0 * kDeg / 3600.0);
+  x.imu.b_g_radps = rnd3(5.0 * kDegToRad / 3600.0);
   x.imu.s_a = rnd3(3e-4);
   x.imu.n_a = rnd3(2e-4);
   x.imu.s_g = rnd3(3e-4);

@@ -15,7 +15,6 @@
 namespace navd {
 namespace {
 
-using test::kDeg;
 using test::MatrixX;
 using test::VectorX;
 
@@ -33,14 +32,14 @@ struct MagCase {
     const int n = L.n();
     StateVector d_true = StateVector::Zero(n);
     d_true.segment<3>(L.at(Block::Att)) =
-        35.0 * kDeg * Eigen::Vector3d(0.6, -0.3, 0.74).normalized();
+        35.0 * kDegToRad * Eigen::Vector3d(0.6, -0.3, 0.74).normalized();
     truth = boxplus(prior, d_true, L);
     const Geodetic g = earth::ecef_to_geodetic(prior.nav.r_e_m);
     B_ref_e = earth::C_n_e(g.lat_rad, g.lon_rad) * Eigen::Vector3d(18500.0, 300.0, 46000.0);
     // Exact: the truth (with the known bias) explains it to zero residual.
     mag.set(truth.nav.q_b_e.conjugate() * B_ref_e + prior.mag_bias_b_nT, B_ref_e, 1.0);
     StateVector sig = test::difference_steps(L) * 10.0;
-    sig.segment<3>(L.at(Block::Att)).setConstant(30.0 * kDeg);
+    sig.segment<3>(L.at(Block::Att)).setConstant(30.0 * kDegToRad);
     P = sig.cwiseAbs2().asDiagonal();
   }
 
@@ -161,9 +160,9 @@ TEST(IteratedUpdate, SingleIterationIsTheEkfAndMissesTheMapEstimate) {
   const double cost1 = c.cost(d1), cost50 = c.cost(d50);
   const int ia = c.L.at(Block::Att);
   std::printf("[ EKF vs IEKF ] cost %.3e vs %.3e; attitude differs by %.2f deg\n", cost1, cost50,
-              (d1.segment<3>(ia) - d50.segment<3>(ia)).norm() / kDeg);
+              (d1.segment<3>(ia) - d50.segment<3>(ia)).norm() / kDegToRad);
   EXPECT_GT(cost1, 100.0 * cost50);
-  EXPECT_GT((d1.segment<3>(ia) - d50.segment<3>(ia)).norm(), 0.1 * kDeg);
+  EXPECT_GT((d1.segment<3>(ia) - d50.segment<3>(ia)).norm(), 0.1 * kDegToRad);
 
   // The one-step answer is the EKF: d = K r with K from the model's H at the
   // prior. (The model's own H, checked in jacobian_test: the radial part of

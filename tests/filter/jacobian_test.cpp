@@ -16,7 +16,6 @@
 namespace navd {
 namespace {
 
-using test::kDeg;
 using test::MatrixX;
 using test::VectorX;
 
@@ -370,7 +369,7 @@ TEST(MeasurementJacobian, MagHeadingWithBias) {
   ModelFixture f;
   MagHeadingModel m(f.L);
   m.set(Eigen::Vector3d(20000.0, -5000.0, 40000.0), Eigen::Vector3d(18500.0, 300.0, 46000.0),
-        1.0 * kDeg);
+        1.0 * kDegToRad);
   expect_model_jacobian(m, f.L, f.x, 1e-6);
 }
 
@@ -390,7 +389,7 @@ TEST(MeasurementJacobian, ZaruWithGyroErrors) {
 
 TEST(MeasurementJacobian, NhcWithMountingRotation) {
   ModelFixture f;
-  NhcModel m(f.L, euler_to_C_b_n(0.5 * kDeg, -1.0 * kDeg, 2.0 * kDeg));
+  NhcModel m(f.L, euler_to_C_b_n(0.5 * kDegToRad, -1.0 * kDegToRad, 2.0 * kDegToRad));
   m.set(0.05);
   expect_model_jacobian(m, f.L, f.x, 1e-7);
 }

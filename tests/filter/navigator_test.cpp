@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <functional>
 
-#include "alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 #include "runtime/magnetic_setup.h"
 #include "filter_fixtures.h"
 #include "tools/sim/simulator.h"
@@ -15,7 +15,6 @@
 namespace navd {
 namespace {
 
-using test::kDeg;
 
 // Feeds a simulation to the navigator in arrival order (GPS at its receive
 // time) and calls after(k) after IMU sample k.
@@ -147,10 +146,10 @@ TEST(Navigator, ErrorFreeVanIsWithinMillimetresAndMillidegreesAfter120s) {
   std::printf(
       "[ error-free van at 120 s ] position %.2e m, velocity %.2e m/s, attitude %.2e deg; speed "
       "%.1f m/s\n",
-      dr, dv, datt / kDeg, truth.v_e_mps.norm());
+      dr, dv, datt / kDegToRad, truth.v_e_mps.norm());
   EXPECT_GT(truth.v_e_mps.norm(), 3.0);  // moving, not parked
   EXPECT_LT(dr, 2e-3);
-  EXPECT_LT(datt, 0.002 * kDeg);
+  EXPECT_LT(datt, 0.002 * kDegToRad);
   EXPECT_EQ(sol.status, NavStatus::Aided);
 }
 

@@ -12,7 +12,6 @@ namespace navd {
 namespace {
 
 using test::angle_between;
-using test::kDeg;
 
 std::vector<Eigen::Vector3d> random_axes(int count, unsigned seed) {
   std::mt19937_64 rng(seed);
@@ -81,11 +80,11 @@ TEST(Rotation, EulerAnglesRoundTripOverAGrid) {
   for (double roll = -179.0; roll <= 180.0; roll += 11.0)
     for (double pitch = -89.0; pitch <= 89.0; pitch += 8.9)
       for (double yaw = -179.5; yaw <= 180.0; yaw += 13.0) {
-        const Eigen::Matrix3d C = euler_to_C_b_n(roll * kDeg, pitch * kDeg, yaw * kDeg);
+        const Eigen::Matrix3d C = euler_to_C_b_n(roll * kDegToRad, pitch * kDegToRad, yaw * kDegToRad);
         const Eigen::Vector3d e = C_b_n_to_euler(C);
-        EXPECT_NEAR(wrap_pi(e.x() - roll * kDeg), 0.0, 1e-12) << roll << " " << pitch << " " << yaw;
-        EXPECT_NEAR(e.y(), pitch * kDeg, 1e-12) << roll << " " << pitch << " " << yaw;
-        EXPECT_NEAR(wrap_pi(e.z() - yaw * kDeg), 0.0, 1e-12) << roll << " " << pitch << " " << yaw;
+        EXPECT_NEAR(wrap_pi(e.x() - roll * kDegToRad), 0.0, 1e-12) << roll << " " << pitch << " " << yaw;
+        EXPECT_NEAR(e.y(), pitch * kDegToRad, 1e-12) << roll << " " << pitch << " " << yaw;
+        EXPECT_NEAR(wrap_pi(e.z() - yaw * kDegToRad), 0.0, 1e-12) << roll << " " << pitch << " " << yaw;
         ++checked;
       }
   EXPECT_GT(checked, 5000);
@@ -93,14 +92,14 @@ TEST(Rotation, EulerAnglesRoundTripOverAGrid) {
 
 TEST(Rotation, EulerAnglesFollowTheZYXConvention) {
   // A pure yaw of 90 deg takes body x (forward) to east.
-  const Eigen::Matrix3d C = euler_to_C_b_n(0.0, 0.0, 90.0 * kDeg);
+  const Eigen::Matrix3d C = euler_to_C_b_n(0.0, 0.0, 90.0 * kDegToRad);
   EXPECT_LT((C * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
   // Positive pitch raises the nose: forward gets a negative down component.
-  const Eigen::Matrix3d P = euler_to_C_b_n(0.0, 10.0 * kDeg, 0.0);
-  EXPECT_NEAR((P * Eigen::Vector3d::UnitX()).z(), -std::sin(10.0 * kDeg), 1e-15);
+  const Eigen::Matrix3d P = euler_to_C_b_n(0.0, 10.0 * kDegToRad, 0.0);
+  EXPECT_NEAR((P * Eigen::Vector3d::UnitX()).z(), -std::sin(10.0 * kDegToRad), 1e-15);
   // Positive roll lowers the right wing: body y gets a positive down component.
-  const Eigen::Matrix3d R = euler_to_C_b_n(10.0 * kDeg, 0.0, 0.0);
-  EXPECT_NEAR((R * Eigen::Vector3d::UnitY()).z(), std::sin(10.0 * kDeg), 1e-15);
+  const Eigen::Matrix3d R = euler_to_C_b_n(10.0 * kDegToRad, 0.0, 0.0);
+  EXPECT_NEAR((R * Eigen::Vector3d::UnitY()).z(), std::sin(10.0 * kDegToRad), 1e-15);
 }
 
 TEST(Rotation, WrapPiMapsIntoHalfOpenInterval) {

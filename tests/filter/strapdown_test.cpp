@@ -12,15 +12,14 @@ namespace navd {
 namespace {
 
 using test::angle_between;
-using test::kDeg;
 
 constexpr double kDt = 0.005;  // 200 Hz
 
 NavState rest_state() {
   NavState s;
-  const Geodetic delft{52.0116 * kDeg, 4.3571 * kDeg, 45.0};
+  const Geodetic delft{52.0116 * kDegToRad, 4.3571 * kDegToRad, 45.0};
   s.r_e_m = earth::geodetic_to_ecef(delft);
-  const Eigen::Matrix3d C_b_n = euler_to_C_b_n(3.0 * kDeg, -2.0 * kDeg, 60.0 * kDeg);
+  const Eigen::Matrix3d C_b_n = euler_to_C_b_n(3.0 * kDegToRad, -2.0 * kDegToRad, 60.0 * kDegToRad);
   s.q_b_e = Eigen::Quaterniond(earth::C_n_e(delft.lat_rad, delft.lon_rad) * C_b_n);
   return s;
 }
@@ -63,7 +62,7 @@ TEST(Strapdown, AtRestForOneHourStaysPut) {
 TEST(Strapdown, ConstantRateTurntableFollowsTheAnalyticAttitude) {
   NavState s = rest_state();
   const Eigen::Matrix3d C0 = s.q_b_e.toRotationMatrix();
-  const Eigen::Vector3d w_eb_b = 10.0 * kDeg * Eigen::Vector3d(0.3, -0.5, 1.0).normalized();
+  const Eigen::Vector3d w_eb_b = 10.0 * kDegToRad * Eigen::Vector3d(0.3, -0.5, 1.0).normalized();
   const Eigen::Vector3d g = earth::gravity_e(s.r_e_m);
   const auto C_at = [&](double t) { return Eigen::Matrix3d(C0 * rot_exp(w_eb_b * t)); };
   const auto w_at = [&](double t) {
@@ -97,7 +96,7 @@ TEST(Strapdown, ConstantRateTurntableFollowsTheAnalyticAttitude) {
 // w(t) = W [-sin b sin(W t), sin b cos(W t), -(1 - cos b)]; its attitude
 // drifts in a strapdown without coning compensation.
 struct Coning {
-  double beta = 1.0 * kDeg;
+  double beta = 1.0 * kDegToRad;
   double W = 2.0 * M_PI * 2.0;  // 2 Hz coning
   Eigen::Matrix3d C0;           // C_b_e at t = 0 before the coning
 

@@ -1,9 +1,7 @@
-# alloc_counter.cpp (tests/filter) interposes malloc to check that decoding
+# decoder_test counts allocations (tests/support) to check that decoding
 # allocates nothing; capture_test runs the navtool binary.
 navd_add_test(test_gps LABEL unit
   SOURCES lexer_test.cpp documented_test.cpp parser_test.cpp assembler_test.cpp
           roundtrip_test.cpp clock_test.cpp decoder_test.cpp setup_test.cpp capture_test.cpp
-          ${CMAKE_SOURCE_DIR}/tests/filter/alloc_counter.cpp
   LIBS navdrivers)
-target_include_directories(test_gps PRIVATE ${CMAKE_SOURCE_DIR}/tests/filter)
 add_dependencies(test_gps navtool)

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "tests/navtool_process.h"
+#include "tests/support/process.h"
 
 namespace navd::test {
 namespace {

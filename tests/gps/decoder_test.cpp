@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 #include "drivers/gps/gps_decoder.h"
 #include "drivers/gps/gps_encode.h"
 #include "tests/gps/gps_test_util.h"

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 #include "imu_fixtures.h"
 
 namespace navd::drv {

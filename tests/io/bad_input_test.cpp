@@ -4,7 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/io/temp_file.h"
+#include "tests/support/temp_file.h"
 #include "io/gps_csv.h"
 #include "io/imu_csv.h"
 #include "io/mag_csv.h"

@@ -2,7 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/io/temp_file.h"
+#include "tests/support/temp_file.h"
 #include "io/input_format.h"
 #include "io/kf_gins.h"
 

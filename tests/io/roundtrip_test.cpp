@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "tests/io/temp_file.h"
+#include "tests/support/temp_file.h"
 #include "io/gps_csv.h"
 #include "io/imu_csv.h"
 #include "io/mag_csv.h"

@@ -14,7 +14,7 @@
 
 #include "drivers/navlog/navlog_writer.h"
 #include "tests/navlog/navlog_test_util.h"
-#include "tests/navtool_process.h"
+#include "tests/support/process.h"
 
 namespace navd::test {
 namespace {

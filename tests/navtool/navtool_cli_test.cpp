@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "tests/navtool_process.h"
+#include "tests/support/process.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/sim_writer.h"
 

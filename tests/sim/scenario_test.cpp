@@ -1,5 +1,6 @@
 // Scenario files: the built-ins load, a user motion file takes the van's
 // sensor defaults, and bad files are rejected with the file, line and key.
+#include "core/units.h"
 #include "tools/sim/scenario.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +13,6 @@
 namespace navd::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 std::string error_of(const std::string& text) {
   try {
@@ -28,7 +28,7 @@ TEST(Scenario, BuiltinsLoad) {
     const Scenario s = load_scenario(name);
     EXPECT_EQ(s.name, name);
     EXPECT_FALSE(s.motion.segments.empty()) << name;
-    EXPECT_NEAR(s.motion.origin.lat_rad, 52.0 * kDeg, 1e-12) << name;
+    EXPECT_NEAR(s.motion.origin.lat_rad, 52.0 * kDegToRad, 1e-12) << name;
   }
   EXPECT_EQ(builtin_scenario_names().size(), 3u);
 }
@@ -64,10 +64,10 @@ duration_s = 4
   EXPECT_DOUBLE_EQ(s.motion.segments[0].ramp_s, 2.0);
   EXPECT_DOUBLE_EQ(s.motion.segments[1].speed_mps, 5.0);  // unchanged target
   EXPECT_DOUBLE_EQ(s.motion.segments[1].ramp_s, 3.0);
-  EXPECT_NEAR(s.motion.segments[1].yaw_change_rad, 90.0 * kDeg, 1e-15);
+  EXPECT_NEAR(s.motion.segments[1].yaw_change_rad, 90.0 * kDegToRad, 1e-15);
   EXPECT_DOUBLE_EQ(s.motion.segments[2].yaw_change_rad, 0.0);  // a change, not a target
-  EXPECT_NEAR(s.motion.segments[2].roll_rad, 2.0 * kDeg, 1e-15);
-  EXPECT_NEAR(s.motion.origin.lat_rad, -33.9 * kDeg, 1e-15);
+  EXPECT_NEAR(s.motion.segments[2].roll_rad, 2.0 * kDegToRad, 1e-15);
+  EXPECT_NEAR(s.motion.origin.lat_rad, -33.9 * kDegToRad, 1e-15);
   EXPECT_DOUBLE_EQ(s.imu.rate_hz, 200.0);
   EXPECT_DOUBLE_EQ(s.gps.latency_s, 0.05);
   EXPECT_EQ(s.name, "user.toml");

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/units.h"
 #include "filter/earth.h"
 #include "runtime/magnetic_setup.h"
 #include "filter/rotation.h"
@@ -19,7 +20,6 @@
 namespace navd::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // Per-axis mean and standard deviation of a set of vectors.
 struct Stats {
@@ -65,7 +65,7 @@ TEST(ImuModel, WhiteNoiseMatchesArwAndVrw) {
     temp.add(m.temp_a_C - imu.temperature_C());
   }
   const double sqrt_rate = std::sqrt(sc.imu.rate_hz);
-  expect_std(gyro, 0.1 * kDeg / 60.0 * sqrt_rate);  // 0.1 deg/sqrt(h) at 200 Hz
+  expect_std(gyro, 0.1 * kDegToRad / 60.0 * sqrt_rate);  // 0.1 deg/sqrt(h) at 200 Hz
   expect_std(accel, 0.05 / 60.0 * sqrt_rate);       // 0.05 m/s/sqrt(h)
   expect_std(temp, 0.05);
 }
@@ -84,8 +84,8 @@ TEST(ImuModel, TurnOnBiasesAndEquationOneTermsHaveTheirSigmas) {
     sa.add(imu.errors().s_a);
     ag.add(imu.errors().a_g.head<3>());
   }
-  expect_std(bg, 1.0 * kDeg / 3600.0);
-  expect_std(ba, 1e-3 * 9.80665);
+  expect_std(bg, 1.0 * kDegToRad / 3600.0);
+  expect_std(ba, 1e-3 * kG0_mps2);
   expect_std(sa, 300e-6);
   expect_std(ag, 200e-6);
 }
@@ -195,7 +195,7 @@ TEST(MagModel, UncalibratedHeadingErrorIsAboutTenDegrees) {
   const Eigen::Vector3d B_n = mag.true_field_n_nT(site);
   const double true_dec = std::atan2(B_n.y(), B_n.x());
   double max_err = 0.0;
-  for (double yaw = 0.0; yaw < 2 * M_PI; yaw += 5.0 * kDeg) {
+  for (double yaw = 0.0; yaw < 2 * M_PI; yaw += 5.0 * kDegToRad) {
     TruthState s;
     s.r_e_m = earth::geodetic_to_ecef(site);
     s.C_b_e = C_n_e * euler_to_C_b_n(0.0, 0.0, yaw);
@@ -203,8 +203,8 @@ TEST(MagModel, UncalibratedHeadingErrorIsAboutTenDegrees) {
     const double yaw_mag = wrap_pi(true_dec - std::atan2(B.y(), B.x()));
     max_err = std::max(max_err, std::abs(wrap_pi(yaw_mag - yaw)));
   }
-  EXPECT_GT(max_err, 7.0 * kDeg);
-  EXPECT_LT(max_err, 20.0 * kDeg);
+  EXPECT_GT(max_err, 7.0 * kDegToRad);
+  EXPECT_LT(max_err, 20.0 * kDegToRad);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/units.h"
 #include "config/config_loader.h"
 #include "filter/rotation.h"
 #include "filter/strapdown.h"
@@ -19,7 +20,6 @@
 namespace navd::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 const char* const kFiles[] = {"imu.csv",   "gps.csv",           "mag.csv",
                               "truth.csv", "truth_sensors.csv", "navd.toml"};
 
@@ -90,9 +90,9 @@ TEST(Simulation, NavdConfigDescribesTheSimulatedSensors) {
   EXPECT_LT((f.mag.hard_iron_nT - sc.mag.hard_iron_nT).norm(), 1e-9);
   EXPECT_LT((f.mag.soft_iron - sc.mag.soft_iron).norm(), 1e-12);
   EXPECT_LT((f.mag.C_m_b - sc.mag.C_m_b).norm(), 1e-12);
-  EXPECT_NEAR(f.imu.gyro_arw_rad_per_sqrts, 0.1 * kDeg / 60.0, 1e-15);
+  EXPECT_NEAR(f.imu.gyro_arw_rad_per_sqrts, 0.1 * kDegToRad / 60.0, 1e-15);
   EXPECT_NEAR(f.imu.accel_vrw_mps_per_sqrts, 0.05 / 60.0, 1e-15);
-  EXPECT_NEAR(f.imu.gyro_bias_sigma_radps, kDeg / 3600.0, 1e-15);
+  EXPECT_NEAR(f.imu.gyro_bias_sigma_radps, kDegToRad / 3600.0, 1e-15);
   EXPECT_EQ(f.imu.thermal.order, 3);
   EXPECT_LT((f.imu.thermal.c - sc.temperature.accel_coeff).norm(), 1e-15);
   EXPECT_TRUE(f.states.accel_temp);

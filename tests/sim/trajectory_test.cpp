@@ -1,6 +1,7 @@
 // The true trajectory: its analytic velocity, acceleration and body rate are
 // the derivatives of its position and attitude, and the built-in scenarios
 // have the shape they promise.
+#include "core/units.h"
 #include "tools/sim/trajectory.h"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,6 @@
 namespace navd::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 Eigen::Vector3d local_rpy(const TruthState& s) {
   const Geodetic g = earth::ecef_to_geodetic(s.r_e_m);
@@ -103,7 +103,7 @@ TEST(Trajectory, VanScenarioHasItsShape) {
     }
     if (t_move < 0 && speed > 1e-6) t_move = t;
     const double rate = s.w_eb_b_radps.z();
-    if (t_turn < 0 && std::abs(rate) > 2.0 * kDeg) t_turn = t;
+    if (t_turn < 0 && std::abs(rate) > 2.0 * kDegToRad) t_turn = t;
     max_rate = std::max(max_rate, rate);
     min_rate = std::min(min_rate, rate);
     (rate > 0 ? yaw_right : yaw_left) += rate * dt;
@@ -121,19 +121,19 @@ TEST(Trajectory, VanScenarioHasItsShape) {
   EXPECT_LT(t_turn - t_move, 20.0);
   EXPECT_GT(yaw_right, 4.0 * M_PI);  // at least two right circles' worth
   EXPECT_LT(yaw_left, -4.0 * M_PI);
-  EXPECT_GT(max_rate, 10.0 * kDeg);
-  EXPECT_LT(min_rate, -10.0 * kDeg);
+  EXPECT_GT(max_rate, 10.0 * kDegToRad);
+  EXPECT_LT(min_rate, -10.0 * kDegToRad);
   EXPECT_LT(max_dh, 5.0);
   EXPECT_GT(max_dh, 1.0);  // the hill is there
   EXPECT_NEAR(max_speed, 15.0, 0.1);
   EXPECT_NEAR(min_long_acc, -6.0, 0.3);  // the hard brake
   EXPECT_LT(max_lateral_b, 1e-9);        // no sideslip: the non-holonomic constraint holds
   EXPECT_LT(max_vertical_b, 1e-9);
-  EXPECT_LT(max_dive_b, 12.0 * std::sin(1.5 * kDeg));
+  EXPECT_LT(max_dive_b, 12.0 * std::sin(1.5 * kDegToRad));
   const TruthState end = traj.at(600.0);
   EXPECT_LT(end.v_n0_mps.norm(), 1e-12);
-  EXPECT_NEAR(local_rpy(end).y(), 3.0 * kDeg, 0.05 * kDeg);  // parked on the ramp
-  EXPECT_NEAR(local_rpy(end).x(), 0.0, 0.05 * kDeg);
+  EXPECT_NEAR(local_rpy(end).y(), 3.0 * kDegToRad, 0.05 * kDegToRad);  // parked on the ramp
+  EXPECT_NEAR(local_rpy(end).x(), 0.0, 0.05 * kDegToRad);
 }
 
 TEST(Trajectory, StaticScenarioVisitsTheThreeAttitudes) {
@@ -144,8 +144,8 @@ TEST(Trajectory, StaticScenarioVisitsTheThreeAttitudes) {
                 {370.0, -30.0, 0.0}, {410.0, 0.0, -30.0}, {575.0, 0.0, -30.0}};
   for (const auto& v : visits) {
     const TruthState s = traj.at(v.t);
-    EXPECT_NEAR(local_rpy(s).x(), v.roll_deg * kDeg, 1e-9) << "t = " << v.t;
-    EXPECT_NEAR(local_rpy(s).y(), v.pitch_deg * kDeg, 1e-9) << "t = " << v.t;
+    EXPECT_NEAR(local_rpy(s).x(), v.roll_deg * kDegToRad, 1e-9) << "t = " << v.t;
+    EXPECT_NEAR(local_rpy(s).y(), v.pitch_deg * kDegToRad, 1e-9) << "t = " << v.t;
     EXPECT_LT(s.w_eb_b_radps.norm(), 1e-15) << "t = " << v.t;
   }
   for (double t = 0.0; t <= traj.motion_duration_s(); t += 0.5) {
@@ -161,7 +161,7 @@ TEST(Trajectory, ImuCentreAtRestSensesGravityAndEarthRotation) {
   EXPECT_LT((s.f_b_mps2() + C_e_b * earth::gravity_e(s.r_e_m)).norm(), 1e-12);
   EXPECT_NEAR(s.f_b_mps2().norm(), 9.8128, 2e-3);  // normal gravity at 52 N
   EXPECT_LT((s.w_ib_b_radps() - C_e_b * earth::omega_ie_e()).norm(), 1e-18);
-  EXPECT_NEAR(g.lat_rad, 52.0 * kDeg, 1e-12);
+  EXPECT_NEAR(g.lat_rad, 52.0 * kDegToRad, 1e-12);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include "drivers/gps/gps_encode.h"
 #include "drivers/gps/gps_serial_driver.h"
 #include "tests/transport/pty.h"
-#include "tests/transport/temp_dir.h"
+#include "tests/support/temp_dir.h"
 
 namespace navd::test {
 namespace {

@@ -13,7 +13,7 @@
 #include "tests/transport/capture_sink.h"
 #include "tests/transport/modbus_server.h"
 #include "tests/transport/socat_pair.h"
-#include "tests/transport/temp_dir.h"
+#include "tests/support/temp_dir.h"
 
 namespace navd::drv {
 namespace {

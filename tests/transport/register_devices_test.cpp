@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/units.h"
 #include "drivers/decoding_sink.h"
 #include "drivers/imu/adc_card_poll.h"
 #include "drivers/imu/adc_imu_decoder.h"
@@ -33,7 +34,7 @@ drv::ImuCalibration linear_calibration() {
   cal.has_paper = true;
   for (int i = 0; i < 3; ++i) {
     cal.accel[i].c.assign(12, 0.0);
-    cal.accel[i].c[1] = 0.4 * 9.80665;
+    cal.accel[i].c[1] = 0.4 * kG0_mps2;
     cal.accel[i].covariance = Eigen::MatrixXd::Identity(12, 12) * 1e-12;
     cal.gyro[i].c.assign(9, 0.0);
     cal.gyro[i].c[1] = 10.0 * M_PI / 180.0;
@@ -107,7 +108,7 @@ TEST(AdcCardDriver, ModbusTcpRingReadsDecodeEveryScanOnce) {
         << client.last_error();
   }
   ASSERT_GE(out.readings.size() + 2, truth.size());
-  const double count_a = 20.0 / 65536 * 0.4 * 9.80665, count_g = 20.0 / 65536 * 10.0 * M_PI / 180;
+  const double count_a = 20.0 / 65536 * 0.4 * kG0_mps2, count_g = 20.0 / 65536 * 10.0 * M_PI / 180;
   for (std::size_t i = 0; i < out.readings.size(); ++i) {
     const drv::ImuReading& r = out.readings[i];
     EXPECT_EQ(r.meta.seq, i);

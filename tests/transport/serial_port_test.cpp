@@ -12,7 +12,7 @@
 #include "drivers/transport/clock.h"
 #include "tests/transport/capture_sink.h"
 #include "tests/transport/pty.h"
-#include "tests/transport/temp_dir.h"
+#include "tests/support/temp_dir.h"
 
 namespace navd::drv {
 namespace {

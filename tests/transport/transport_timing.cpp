@@ -14,7 +14,7 @@
 #include "tests/transport/adc_registers.h"
 #include "tests/transport/modbus_server.h"
 #include "tests/transport/socat_pair.h"
-#include "tests/transport/temp_dir.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 

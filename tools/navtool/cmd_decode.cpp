@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "core/units.h"
 #include "drivers/gps/gps_epoch_decoder.h"
 #include "drivers/gps/gps_time.h"
 #include "tools/navtool/commands.h"
@@ -15,13 +16,13 @@
 namespace {
 
 namespace gps = navd::drv::gps;
+using navd::kRadToDeg;
 
 struct Opts {
   std::string file, protocol = "auto";
   int leap_seconds = 18;
 };
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 class JsonPrinter : public gps::EpochSink {
  public:

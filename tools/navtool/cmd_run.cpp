@@ -73,7 +73,7 @@ int run(const RunArgs& a) {
 
   const StateLayout layout(cfg.filter.states);
   runtime::SolutionCsvWriter out(a.out, layout, cfg.output.covariance,
-                              "navtool run --config " + (a.config.empty() ? cfg.source : a.config));
+                              runtime::solution_comment(a.config.empty() ? cfg.source : a.config, a.log));
   std::unique_ptr<runtime::NisLogWriter> nis;
   if (!cfg.output.nis_log.empty()) nis = std::make_unique<runtime::NisLogWriter>(cfg.output.nis_log);
   runtime::RunOptions opt;

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "tools/post/eval.h"
 
 #include <cmath>
@@ -11,7 +12,6 @@
 
 namespace navd::post {
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSameEpoch_s = 1e-9;
 

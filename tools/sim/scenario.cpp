@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "tools/sim/scenario.h"
 
 #include <toml++/toml.h>
@@ -16,8 +17,6 @@
 namespace navd::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-constexpr double kG = 9.80665;
 
 // Reads the keys of one table, remembering which were used, so that every
 // key left over (a typo, a key of another section) is reported as unknown.
@@ -143,29 +142,29 @@ class TableReader {
 
 void read_site(TableReader r, Scenario& s) {
   Geodetic& o = s.motion.origin;
-  o.lat_rad = r.number("lat_deg", o.lat_rad / kDeg) * kDeg;
-  o.lon_rad = r.number("lon_deg", o.lon_rad / kDeg) * kDeg;
+  o.lat_rad = r.number("lat_deg", o.lat_rad / kDegToRad) * kDegToRad;
+  o.lon_rad = r.number("lon_deg", o.lon_rad / kDegToRad) * kDegToRad;
   o.h_m = r.number("h_m", o.h_m);
-  if (std::abs(o.lat_rad) > 89.0 * kDeg) r.fail(nullptr, "lat_deg", "must lie within +-89 deg");
-  s.motion.initial_yaw_rad = r.number("initial_yaw_deg", s.motion.initial_yaw_rad / kDeg) * kDeg;
+  if (std::abs(o.lat_rad) > 89.0 * kDegToRad) r.fail(nullptr, "lat_deg", "must lie within +-89 deg");
+  s.motion.initial_yaw_rad = r.number("initial_yaw_deg", s.motion.initial_yaw_rad / kDegToRad) * kDegToRad;
   r.finish();
 }
 
 void read_imu(TableReader r, const std::string& source, ImuLevels& m, TemperatureLevels& tl) {
-  constexpr double kDegPerH = kDeg / 3600.0;
+  constexpr double kDegPerH = kDegToRad / 3600.0;
   m.rate_hz = r.positive("rate_hz", m.rate_hz);
   m.gyro_bias_radps =
       r.non_negative("gyro_bias_deg_per_h", m.gyro_bias_radps / kDegPerH) * kDegPerH;
-  m.accel_bias_mps2 = r.non_negative("accel_bias_mg", m.accel_bias_mps2 / 1e-3 / kG) * 1e-3 * kG;
+  m.accel_bias_mps2 = r.non_negative("accel_bias_mg", m.accel_bias_mps2 / 1e-3 / kG0_mps2) * 1e-3 * kG0_mps2;
   m.gyro_bias_instability_radps =
       r.non_negative("gyro_bias_instability_deg_per_h", m.gyro_bias_instability_radps / kDegPerH) *
       kDegPerH;
   m.accel_bias_instability_mps2 =
-      r.non_negative("accel_bias_instability_mg", m.accel_bias_instability_mps2 / 1e-3 / kG) *
-      1e-3 * kG;
+      r.non_negative("accel_bias_instability_mg", m.accel_bias_instability_mps2 / 1e-3 / kG0_mps2) *
+      1e-3 * kG0_mps2;
   m.bias_tau_s = r.positive("bias_tau_s", m.bias_tau_s);
   m.gyro_arw_rad_per_sqrts =
-      r.non_negative("gyro_arw_deg_per_sqrt_h", m.gyro_arw_rad_per_sqrts / kDeg * 60.0) * kDeg /
+      r.non_negative("gyro_arw_deg_per_sqrt_h", m.gyro_arw_rad_per_sqrts / kDegToRad * 60.0) * kDegToRad /
       60.0;
   m.accel_vrw_mps_per_sqrts =
       r.non_negative("accel_vrw_mps_per_sqrt_h", m.accel_vrw_mps_per_sqrts * 60.0) / 60.0;
@@ -203,7 +202,7 @@ void read_gps(TableReader r, GpsLevels& g) {
 void read_mag(TableReader r, MagLevels& m) {
   m.rate_hz = r.positive("rate_hz", m.rate_hz);
   const Eigen::Vector3d rpy =
-      r.vector3("mag_to_body_rpy_deg", C_b_n_to_euler(m.C_m_b) / kDeg) * kDeg;
+      r.vector3("mag_to_body_rpy_deg", C_b_n_to_euler(m.C_m_b) / kDegToRad) * kDegToRad;
   m.C_m_b = euler_to_C_b_n(rpy(0), rpy(1), rpy(2));
   m.hard_iron_nT = r.vector3("hard_iron_nT", m.hard_iron_nT);
   m.soft_iron = r.matrix3("soft_iron", m.soft_iron);
@@ -253,14 +252,14 @@ std::vector<Segment> read_segments(const toml::node* list, const std::string& so
     s.ramp_s = r.positive("ramp_s", std::min(2.0, 0.5 * s.duration_s));
     if (s.ramp_s > 0.5 * s.duration_s) r.fail(nullptr, "ramp_s", "must not exceed duration_s / 2");
     s.speed_mps = r.non_negative("speed_mps", prev.speed_mps);
-    s.yaw_change_rad = r.number("yaw_change_deg", 0.0) * kDeg;
-    s.grade_rad = r.number("grade_deg", prev.grade_rad / kDeg) * kDeg;
-    s.pitch_rad = r.number("pitch_deg", prev.pitch_rad / kDeg) * kDeg;
-    s.roll_rad = r.number("roll_deg", prev.roll_rad / kDeg) * kDeg;
+    s.yaw_change_rad = r.number("yaw_change_deg", 0.0) * kDegToRad;
+    s.grade_rad = r.number("grade_deg", prev.grade_rad / kDegToRad) * kDegToRad;
+    s.pitch_rad = r.number("pitch_deg", prev.pitch_rad / kDegToRad) * kDegToRad;
+    s.roll_rad = r.number("roll_deg", prev.roll_rad / kDegToRad) * kDegToRad;
     const std::pair<const char*, double> angles[] = {
         {"grade_deg", s.grade_rad}, {"pitch_deg", s.pitch_rad}, {"roll_deg", s.roll_rad}};
     for (const auto& [key, angle] : angles) {
-      if (std::abs(angle) > 80.0 * kDeg) r.fail(nullptr, key, "must stay within +-80 deg");
+      if (std::abs(angle) > 80.0 * kDegToRad) r.fail(nullptr, key, "must stay within +-80 deg");
     }
     s.label = r.string("label", "");
     r.finish();
@@ -286,7 +285,7 @@ Scenario parse(std::string_view text, const std::string& source, bool allow_moti
                              std::string(e.description()));
   }
   Scenario s;
-  s.motion.origin = {52.0 * kDeg, 4.37 * kDeg, 45.0};
+  s.motion.origin = {52.0 * kDegToRad, 4.37 * kDegToRad, 45.0};
   TableReader r(root, "", source);
   s.name = r.string("name", "");
   s.description = r.string("description", "");

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/units.h"
 #include "drivers/gps/gps_epoch.h"
 #include "drivers/mag/mag_config.h"
 #include "filter/earth.h"
@@ -41,10 +42,10 @@ struct ImuLevels {
   double rate_hz = 200.0;
   // Turn-on biases: one draw per axis with this sigma, constant over the run.
   double gyro_bias_radps = 1.0 * M_PI / 180.0 / 3600.0;
-  double accel_bias_mps2 = 1e-3 * 9.80665;
+  double accel_bias_mps2 = 1e-3 * kG0_mps2;
   // Bias instability: first-order Gauss-Markov, steady-state sigma and tau.
   double gyro_bias_instability_radps = 0.01 * M_PI / 180.0 / 3600.0;
-  double accel_bias_instability_mps2 = 1e-5 * 9.80665;
+  double accel_bias_instability_mps2 = 1e-5 * kG0_mps2;
   double bias_tau_s = 3600.0;
   double gyro_arw_rad_per_sqrts = 0.1 * M_PI / 180.0 / 60.0;
   double accel_vrw_mps_per_sqrts = 0.05 / 60.0;

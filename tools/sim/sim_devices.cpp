@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "tools/sim/sim_devices.h"
 
 #include <cmath>
@@ -5,8 +6,6 @@
 namespace navd::sim {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kReadLatency_s = 0.5e-3;  // Modbus TCP round trip on the vehicle's network
 
 // One axis' fit with a covariance of 1e-6 relative (plus a floor): what a
@@ -31,7 +30,7 @@ drv::ImuCalibration sim_calibration(const Scenario& sc, const ThermalModel& acce
   cal.date = "simulated";
   // +-4 g and +-100 deg/s over +-10 V; C0 the volts-to-units offset, then
   // the paper's non-linear and cross-axis terms at a few 1e-4 of full scale.
-  const double ka = 0.4 * kG, kg = 10.0 * kDeg;
+  const double ka = 0.4 * kG0_mps2, kg = 10.0 * kDegToRad;
   for (int i = 0; i < 3; ++i) {
     const double s = 1.0 + 0.01 * (i - 1);
     cal.accel[i] = fit({0.02 * s, ka * s, 2e-4, -3e-5, 1e-6, 4e-3 * s, 1e-5, -3e-3, -1e-5, 2e-5,

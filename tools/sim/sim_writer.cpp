@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "tools/sim/sim_writer.h"
 
 #include <filesystem>
@@ -19,7 +20,6 @@
 namespace navd::sim {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 void write_sensor_truth(const std::string& path, const std::vector<SensorTruth>& truth,
                         const std::string& comment) {

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "tools/sim/simulator.h"
 
 #include <algorithm>
@@ -16,7 +17,6 @@
 namespace navd::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // A configured level, or the filter's default where the scenario has none
 // (a zero noise level would make the filter's covariance singular).
@@ -157,8 +157,8 @@ std::string summary(const Simulation& sim) {
     std::snprintf(
         imu_levels, sizeof imu_levels,
         "gyro bias %.2f deg/h, ARW %.3f deg/sqrt(h), accel bias %.2f mg, VRW %.3f m/s/sqrt(h)",
-        sc.imu.gyro_bias_radps / kDeg * 3600.0, sc.imu.gyro_arw_rad_per_sqrts / kDeg * 60.0,
-        sc.imu.accel_bias_mps2 / 9.80665e-3, sc.imu.accel_vrw_mps_per_sqrts * 60.0);
+        sc.imu.gyro_bias_radps / kDegToRad * 3600.0, sc.imu.gyro_arw_rad_per_sqrts / kDegToRad * 60.0,
+        sc.imu.accel_bias_mps2 / kMilliG_mps2, sc.imu.accel_vrw_mps_per_sqrts * 60.0);
     std::snprintf(gps_levels, sizeof gps_levels, "sigma %.3f/%.3f m, %.3f m/s",
                   sc.gps.sigma_horizontal_m, sc.gps.sigma_vertical_m, sc.gps.sigma_velocity_mps);
     std::snprintf(mag_levels, sizeof mag_levels,
@@ -172,8 +172,8 @@ std::string summary(const Simulation& sim) {
       "path %.0f m, top speed %.1f m/s, height range %.2f m. IMU %zu samples at %.0f Hz (%s, "
       "temperature %.1f -> %.1f C); GPS %zu fixes at %.0f Hz (lever arm [%.2f %.2f %.2f] m, %s, "
       "latency %.3f s); magnetometer %zu samples at %.0f Hz (%s).",
-      sc.name.c_str(), static_cast<unsigned long long>(sim.seed), sim.duration_s, o.lat_rad / kDeg,
-      o.lon_rad / kDeg, o.h_m, sc.decimal_year, path_m, max_speed, h_max - h_min, sim.imu.size(),
+      sc.name.c_str(), static_cast<unsigned long long>(sim.seed), sim.duration_s, o.lat_rad / kDegToRad,
+      o.lon_rad / kDegToRad, o.h_m, sc.decimal_year, path_m, max_speed, h_max - h_min, sim.imu.size(),
       sc.imu.rate_hz, imu_levels, sim.sensor_truth.front().temp_a_C.x(),
       sim.sensor_truth.back().temp_a_C.x(), sim.gps.size(), sc.gps.rate_hz,
       sc.gps.lever_arm_b_m.x(), sc.gps.lever_arm_b_m.y(), sc.gps.lever_arm_b_m.z(), gps_levels,

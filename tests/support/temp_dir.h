@@ -1,4 +1,5 @@
-// A private directory under /tmp for links and sockets, removed with its contents.
+// A private directory under /tmp for files, links and sockets, removed with
+// its contents.
 #pragma once
 
 #include <stdlib.h>
@@ -12,7 +13,7 @@ namespace navd::test {
 class TempDir {
  public:
   TempDir() {
-    char tmpl[] = "/tmp/navd-transport-XXXXXX";
+    char tmpl[] = "/tmp/navd-test-XXXXXX";
     if (!mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
     path_ = tmpl;
   }
@@ -23,6 +24,7 @@ class TempDir {
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
   std::string file(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
 
  private:
   std::string path_;

@@ -2,9 +2,8 @@
 // calloc, realloc and aligned allocation (Eigen's aligned_malloc calls
 // std::malloc; libstdc++'s operator new calls malloc) is forwarded to glibc's
 // own __libc_* entry points and counted while counting is on.
-#include "alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 
-#include <atomic>
 #include <cerrno>
 #include <cstddef>
 #include <new>
@@ -18,8 +17,11 @@ void __libc_free(void* p);
 }
 
 namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_count{0};
+// Per thread, so that a test can count what one thread (the daemon's filter
+// thread) allocates while others run. initial-exec: reading the flag inside
+// malloc must not itself allocate (the executable's static TLS never does).
+__attribute__((tls_model("initial-exec"))) thread_local bool t_counting = false;
+__attribute__((tls_model("initial-exec"))) thread_local long t_count = 0;
 
 }  // namespace
 
@@ -29,8 +31,8 @@ extern "C" __attribute__((noinline)) void navd_test_counted_allocation() { asm v
 
 namespace {
 inline void count() {
-  if (!g_counting.load(std::memory_order_relaxed)) return;
-  g_count.fetch_add(1, std::memory_order_relaxed);
+  if (!t_counting) return;
+  ++t_count;
   navd_test_counted_allocation();
 }
 }  // namespace
@@ -69,13 +71,13 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept
 namespace navd::test {
 
 void start_counting_allocations() {
-  g_count.store(0);
-  g_counting.store(true);
+  t_count = 0;
+  t_counting = true;
 }
 
 long stop_counting_allocations() {
-  g_counting.store(false);
-  return g_count.load();
+  t_counting = false;
+  return t_count;
 }
 
 }  // namespace navd::test

@@ -1,5 +1,5 @@
-// Running the navtool binary from a test, as a user runs it: the exit status
-// and what it printed.
+// Running navtool and navd from a test, as a user runs them: the exit status
+// and what they printed.
 #pragma once
 
 #include <sys/wait.h>
@@ -28,6 +28,11 @@ inline CommandResult run_command(const std::string& command) {
 /// `navtool ARGS`, stdout and stderr together.
 inline CommandResult navtool(const std::string& args) {
   return run_command(std::string(NAVD_BINARY_DIR) + "/tools/navtool " + args + " 2>&1");
+}
+
+/// `navd ARGS`, stdout and stderr together.
+inline CommandResult navd(const std::string& args) {
+  return run_command(std::string(NAVD_BINARY_DIR) + "/daemon/navd " + args + " 2>&1");
 }
 
 }  // namespace navd::test
