@@ -53,6 +53,14 @@ std::size_t PacketLexer::push(const std::uint8_t* data, std::size_t n) {
   eof_ = false;
   if (head_ > 0 && end_ + n > sizeof buf_) {
     std::memmove(buf_, buf_ + head_, end_ - head_);
+    if (sums_from_ >= head_) {  // the sums move with their bytes
+      std::memmove(sum1_ + sums_from_ - head_, sum1_ + sums_from_, sums_to_ - sums_from_ + 1);
+      std::memmove(sum2_ + sums_from_ - head_, sum2_ + sums_from_, sums_to_ - sums_from_ + 1);
+      sums_from_ -= head_;
+      sums_to_ -= head_;
+    } else {
+      sums_from_ = sums_to_ = 0;
+    }
     cur_ -= head_;
     end_ -= head_;
     head_ = 0;
@@ -73,7 +81,7 @@ bool PacketLexer::next(Packet& out) {
   for (;;) {
     if (cur_ >= end_) {
       if (state_ == State::Ground) {
-        head_ = cur_ = end_ = 0;
+        head_ = cur_ = end_ = sums_from_ = sums_to_ = 0;
         return false;
       }
       if (!eof_) return false;
@@ -164,6 +172,10 @@ PacketLexer::Step PacketLexer::step() {
       ++cur_;
       return Step::More;
     case State::NmeaLf:
+      if (c == '\r' && buf_[cur_ - 2] != '\r') {  // CR CR LF
+        ++cur_;
+        return Step::More;
+      }
       if (c != '\n') return Step::Fail;
       ++cur_;
       return Step::Accept;
@@ -210,11 +222,22 @@ PacketLexer::Step PacketLexer::ubx_body() {
     return Step::More;
   }
   cur_ = head_ + need_;
-  if (ubx_checksum(buf_ + head_ + 2, need_ - 4) != get_le<std::uint16_t>(buf_ + cur_ - 2)) {
+  if (ubx_checksum_of(head_ + 2, cur_ - 2) != get_le<std::uint16_t>(buf_ + cur_ - 2)) {
     ++counters_.checksum_errors;
     return Step::Fail;
   }
   return Step::Accept;
+}
+
+std::uint16_t PacketLexer::ubx_checksum_of(std::size_t begin, std::size_t end) {
+  if (begin < sums_from_ || begin > sums_to_) sums_from_ = sums_to_ = begin;
+  for (; sums_to_ < end; ++sums_to_) {
+    sum1_[sums_to_ + 1] = static_cast<std::uint8_t>(sum1_[sums_to_] + buf_[sums_to_]);
+    sum2_[sums_to_ + 1] = static_cast<std::uint8_t>(sum2_[sums_to_] + sum1_[sums_to_ + 1]);
+  }
+  const auto a = static_cast<std::uint8_t>(sum1_[end] - sum1_[begin]);
+  const auto b = static_cast<std::uint8_t>(sum2_[end] - sum2_[begin] - (end - begin) * sum1_[begin]);
+  return static_cast<std::uint16_t>(a | (b << 8));
 }
 
 PacketLexer::Step PacketLexer::novatel_body() {

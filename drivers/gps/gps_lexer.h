@@ -3,7 +3,8 @@
 // packets and NovAtel OEM binary logs interleaved on one serial line.
 //
 // - NMEA: '$' or '!', printable characters, '*', two hex digits of the XOR of
-//   the characters between '$' and '*', CR LF (a lone LF is accepted).
+//   the characters between '$' and '*', CR LF (a lone LF and CR CR LF, which
+//   one receiver family sends for every line, are accepted).
 // - UBX: B5 62, class, id, u16 length, payload, ck_a ck_b: the 8-bit Fletcher
 //   sum over class..payload (u-blox 8 / M8 Receiver Description, 32.4).
 // - NovAtel: AA 44 12, header length, message id, ..., u16 message length at
@@ -14,7 +15,9 @@
 // length sends the machine back to the ground state and rescans from the byte
 // after the failed packet's first sync byte, so a real packet hidden inside a
 // false start is found. Bytes outside packets are counted as garbage.
-// No allocation after construction.
+// Rescanning costs O(1) per false start: UBX checksums come from running
+// (prefix) Fletcher sums over the buffer, so a stream of false maximum-length
+// headers is lexed in linear time. No allocation after construction.
 #pragma once
 
 #include <cstddef>
@@ -89,6 +92,7 @@ class PacketLexer {
   Step ubx_body();
   Step novatel_body();
   void fail();
+  std::uint16_t ubx_checksum_of(std::size_t begin, std::size_t end);
 
   LexerProtocols accept_;
   State state_ = State::Ground;
@@ -98,6 +102,11 @@ class PacketLexer {
   std::size_t head_ = 0, cur_ = 0, end_ = 0;  // candidate start, scan position, data end
   LexerCounters counters_;
   std::uint8_t buf_[2 * kMaxPacket];
+  // Running Fletcher sums: sum1_[k] = sum1_[k-1] + buf_[k-1] and sum2_[k] =
+  // sum2_[k-1] + sum1_[k] (mod 256), valid from sums_from_ to sums_to_; any
+  // base value works, only differences are used.
+  std::size_t sums_from_ = 0, sums_to_ = 0;
+  std::uint8_t sum1_[2 * kMaxPacket + 1]{}, sum2_[2 * kMaxPacket + 1]{};
 };
 
 }  // namespace navd::drv::gps

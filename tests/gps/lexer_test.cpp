@@ -3,6 +3,7 @@
 // arrives in one read or byte by byte.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "drivers/gps/gps_encode.h"
@@ -76,6 +77,20 @@ std::vector<Case> cases() {
   const Bytes bad_nmea =
       nmea_line("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*48");
   const Bytes too_long = cat({bytes("$GP"), Bytes(250, 'A'), bytes("*00\r\n")});
+  const Bytes cr_cr_lf = bytes(std::string(doc::kGga) + "\r\r\n");
+  // UBX headers announcing the longest possible payload, one after the other:
+  // each false start's checksum fails and the next is found 6 bytes on.
+  Bytes false_headers;
+  // Those whose 4096 bytes all arrive fail on the checksum, the last ones at
+  // the end of input; the packets inside are found.
+  for (int i = 0; i < 1500; ++i) {
+    false_headers.insert(false_headers.end(), {0xB5, 0x62, 0x01, 0x07, 0xF8, 0x0F});
+  }
+  const Bytes hidden = cat({false_headers, P, N, P});
+  std::uint64_t complete_headers = 0;
+  for (std::size_t at = 0; at < false_headers.size(); at += 6) {
+    if (at + 4096 <= hidden.size()) ++complete_headers;
+  }
   return {
       {"clean", cat({N, U, V}), {N, U, V}, 1, 1, 1, 0, 0, 0},
       {"leading_garbage", cat({bytes(std::string("\0\xffhello", 7)), N}), {N}, 1, 0, 0, 0, 0, 7},
@@ -103,6 +118,11 @@ std::vector<Case> cases() {
       {"nmea_too_long", cat({too_long, U}), {U}, 0, 1, 0, 0, 1, too_long.size()},
       {"nmea_lf_only", cat({bytes(std::string(doc::kGga) + "\n"), U}),
        {bytes(std::string(doc::kGga) + "\n"), U}, 1, 1, 0, 0, 0, 0},
+      {"nmea_cr_cr_lf", cat({cr_cr_lf, U, N}), {cr_cr_lf, U, N}, 2, 1, 0, 0, 0, 0},
+      {"nmea_three_crs", cat({bytes(std::string(doc::kGga) + "\r\r\r\n"), U}), {U}, 0, 1, 0, 0, 0,
+       std::strlen(doc::kGga) + 4},
+      {"false_long_ubx_headers", hidden, {P, N, P}, 1, 2, 0, complete_headers, 0,
+       false_headers.size()},
       {"nmea_only_accepted", cat({N, U, V}), {N}, 1, 0, 0, 0, 0, U.size() + V.size(),
        LexerProtocols{true, false, false}},
   };
