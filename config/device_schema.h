@@ -28,11 +28,16 @@ constexpr std::array<Choice<drv::gps::GpsProtocol>, 4> kGpsProtocol{
      {"nmea", drv::gps::GpsProtocol::Nmea},
      {"ubx", drv::gps::GpsProtocol::Ubx},
      {"novatel", drv::gps::GpsProtocol::Novatel}}};
-constexpr std::array<Choice<GpsFix>, 5> kGpsFix{{{"none", GpsFix::None},
-                                                {"single", GpsFix::Single},
-                                                {"differential", GpsFix::Differential},
-                                                {"rtk_fixed", GpsFix::RtkFixed},
-                                                {"rtk_float", GpsFix::RtkFloat}}};
+constexpr std::array<Choice<GpsFix>, 10> kGpsFix{{{"none", GpsFix::None},
+                                                 {"time_only", GpsFix::TimeOnly},
+                                                 {"manual", GpsFix::Manual},
+                                                 {"unverified", GpsFix::Unverified},
+                                                 {"dead_reckoning", GpsFix::DeadReckoning},
+                                                 {"simulator", GpsFix::Simulator},
+                                                 {"single", GpsFix::Single},
+                                                 {"differential", GpsFix::Differential},
+                                                 {"rtk_fixed", GpsFix::RtkFixed},
+                                                 {"rtk_float", GpsFix::RtkFloat}}};
 constexpr std::array<Choice<drv::MagTransport>, 3> kMagFrames{
     {{"serial", drv::MagTransport::Serial},
      {"modbus", drv::MagTransport::Modbus},

@@ -60,8 +60,22 @@ char mode_char(GpsFix f) {
     case GpsFix::Differential: return 'D';
     case GpsFix::RtkFixed: return 'R';
     case GpsFix::RtkFloat: return 'F';
+    case GpsFix::DeadReckoning: return 'E';
+    case GpsFix::Manual: return 'M';
+    case GpsFix::Simulator: return 'S';
+    case GpsFix::TimeOnly: case GpsFix::Unverified: return 'N';
   }
   return 'N';
+}
+
+// GGA's quality indicator: it has no time-only or unverified class.
+int gga_quality(GpsFix f) {
+  return f == GpsFix::TimeOnly || f == GpsFix::Unverified ? 0 : static_cast<int>(f);
+}
+
+// NMEA's status A/V: valid for the position fixes and dead reckoning (NMEA 4.1).
+bool nmea_valid(GpsFix f) {
+  return f != GpsFix::None && f != GpsFix::TimeOnly && f != GpsFix::Unverified;
 }
 
 struct SpeedCourse {
@@ -80,7 +94,7 @@ void gga(const GpsEpoch& e, const NmeaTime& t, const char* talker, std::vector<s
   b[n++] = ',';
   n += put_position(b + n, e);
   const double msl = e.alt_msl_m.value_or(*e.h_m);
-  n += std::sprintf(b + n, ",%d,%02d,", static_cast<int>(e.fix), e.num_sv.value_or(0));
+  n += std::sprintf(b + n, ",%d,%02d,", gga_quality(e.fix), e.num_sv.value_or(0));
   if (e.hdop) n += std::sprintf(b + n, "%.2f", *e.hdop);
   std::sprintf(b + n, ",%.3f,M,%.3f,M,,", msl, *e.h_m - msl);
   append_nmea(b, out);
@@ -90,7 +104,7 @@ void rmc(const GpsEpoch& e, const NmeaTime& t, const char* talker, std::vector<s
   char b[160];
   int n = std::sprintf(b, "%.2sRMC,", talker);
   n += put_tod(b + n, t.tod_cs);
-  n += std::sprintf(b + n, ",%c,", e.fix == GpsFix::None ? 'V' : 'A');
+  n += std::sprintf(b + n, ",%c,", nmea_valid(e.fix) ? 'A' : 'V');
   n += put_position(b + n, e);
   b[n++] = ',';
   if (e.v_ne_mps) {
@@ -153,6 +167,23 @@ std::uint32_t novatel_pos_type(GpsFix f) {
     case GpsFix::Differential: return 17;  // PSRDIFF
     case GpsFix::RtkFloat: return 34;       // NARROW_FLOAT
     case GpsFix::RtkFixed: return 50;       // NARROW_INT
+    case GpsFix::DeadReckoning: return 19;  // PROPAGATED
+    case GpsFix::Manual: case GpsFix::Simulator: case GpsFix::TimeOnly:
+    case GpsFix::Unverified: return 0;  // no such class
+  }
+  return 0;
+}
+
+// NAV-PVT fixType: 0 none, 1 dead reckoning, 3 3-D, 5 time only; an
+// unverified fix is a 3-D one without gnssFixOK. Manual and simulator have no
+// u-blox class: none.
+std::uint8_t ubx_fix_type(GpsFix f) {
+  switch (f) {
+    case GpsFix::DeadReckoning: return 1;
+    case GpsFix::TimeOnly: return 5;
+    case GpsFix::None: case GpsFix::Manual: case GpsFix::Simulator: return 0;
+    case GpsFix::Unverified: case GpsFix::Single: case GpsFix::Differential:
+    case GpsFix::RtkFixed: case GpsFix::RtkFloat: return 3;
   }
   return 0;
 }
@@ -197,7 +228,7 @@ void encode_ubx_nav_pvt(const GpsEpoch& e, std::vector<std::uint8_t>& out) {
   const CivilDate d = civil_from_days(unix_ms / 86400000);
   const std::int64_t tod_ms = unix_ms % 86400000;
   const Eigen::Vector3d v = e.v_n_mps();
-  const bool fix = e.fix != GpsFix::None;
+  const bool fix = fix_rank(e.fix) > fix_rank(GpsFix::Simulator);
   std::uint8_t flags = fix ? 0x01 : 0x00;
   if (fix && e.fix != GpsFix::Single) flags |= 0x02;
   if (e.fix == GpsFix::RtkFloat) flags |= 1 << 6;
@@ -216,7 +247,7 @@ void encode_ubx_nav_pvt(const GpsEpoch& e, std::vector<std::uint8_t>& out) {
                      static_cast<std::uint8_t>(tod_ms / 1000 % 60), 0x07});
   put_le<std::uint32_t>(p, 20);  // tAcc (ns)
   put_le<std::int32_t>(p, static_cast<std::int32_t>(tod_ms % 1000 * 1000000));  // nano
-  p.insert(p.end(), {static_cast<std::uint8_t>(fix ? 3 : 0), flags, 0x00,
+  p.insert(p.end(), {ubx_fix_type(e.fix), flags, 0x00,
                      static_cast<std::uint8_t>(e.num_sv.value_or(0))});
   put_le<std::int32_t>(p, clamp_cast<std::int32_t>(e.lon_rad * kRadToDeg * 1e7));
   put_le<std::int32_t>(p, clamp_cast<std::int32_t>(e.lat_rad * kRadToDeg * 1e7));

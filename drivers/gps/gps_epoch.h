@@ -19,10 +19,12 @@ const char* protocol_name(GpsProtocol p);
 /// Inverse of protocol_name; throws std::invalid_argument naming the accepted values.
 GpsProtocol parse_protocol(const char* name);
 
-/// Fix qualities in increasing order of quality (GpsFix's numbers are gps.csv's,
-/// which put RTK fixed before float).
+/// Fix classes in increasing order of trust, what min_fix compares (GpsFix's
+/// numbers are gps.csv's, which put RTK fixed before float): none < time_only
+/// < manual < unverified < dead_reckoning < simulator < single < differential
+/// < rtk_float < rtk_fixed.
 int fix_rank(GpsFix f);
-/// "none", "single", "differential", "rtk_fixed", "rtk_float".
+/// The names above, as in the config's min_fix and navtool decode's "fix".
 const char* fix_name(GpsFix f);
 
 struct GpsEpoch {
@@ -32,9 +34,10 @@ struct GpsEpoch {
   std::int64_t t_rx_ns = 0;  // arrival (monotonic) of the last packet of the epoch
 
   double lat_rad = 0.0, lon_rad = 0.0;
-  std::optional<double> h_m;          // above the WGS84 ellipsoid
+  std::optional<double> h_m;          // above the WGS84 ellipsoid; never an MSL altitude
   std::optional<double> alt_msl_m;    // above mean sea level (the receiver's geoid)
   std::optional<Eigen::Vector2d> v_ne_mps;  // horizontal velocity, north and east
+  std::optional<double> speed_mps;  // horizontal speed: |v_ne_mps|, or alone when the course is unknown
   std::optional<double> v_d_mps;            // down; NMEA has none
   GpsFix fix = GpsFix::None;
   std::optional<int> num_sv;  // satellites used
@@ -44,6 +47,9 @@ struct GpsEpoch {
 
   /// The NED velocity with 0 where a component is unknown.
   Eigen::Vector3d v_n_mps() const;
+  /// Sets v_ne_mps and speed_mps (and v_d_mps from a NED velocity).
+  void set_velocity_ne(const Eigen::Vector2d& v_ne);
+  void set_velocity_n(const Eigen::Vector3d& v_n);
 };
 
 }  // namespace navd::drv::gps

@@ -35,44 +35,51 @@ void GpsEpochDecoder::finish(std::int64_t t_rx_ns, EpochSink& out) {
 
 void GpsEpochDecoder::drain(std::int64_t t_rx_ns, EpochSink& out) {
   Packet p;
-  while (lexer_.next(p)) dispatch(p, t_rx_ns, out);
+  while (lexer_.next(p)) {
+    const bool used = dispatch(p, t_rx_ns, out);
+    if (!used) ++parse_.unparsed;
+    tally_.count(p, used);
+  }
 }
 
-void GpsEpochDecoder::dispatch(const Packet& p, std::int64_t t_rx_ns, EpochSink& out) {
+bool GpsEpochDecoder::dispatch(const Packet& p, std::int64_t t_rx_ns, EpochSink& out) {
   switch (p.type) {
     case PacketType::Nmea:
-      if (parse_nmea(p.data, p.size, nmea_)) {
-        ++parse_.nmea_used;
-        assembler_.add(nmea_, t_rx_ns, out);
-        return;
-      }
-      break;
+      if (!parse_nmea(p.data, p.size, nmea_)) return false;
+      ++parse_.nmea_used;
+      assembler_.add(nmea_, t_rx_ns, out);
+      return true;
     case PacketType::Ubx:
-      if (parse_nav_pvt(p.data, p.size, pvt_)) {
-        ++parse_.ubx_used;
-        assembler_.add(pvt_, t_rx_ns, out);
-        return;
-      }
-      if (parse_nav_sol(p.data, p.size, sol_)) {
-        ++parse_.ubx_used;
-        assembler_.add(sol_, t_rx_ns, out);
-        return;
-      }
-      if (parse_nav_posllh(p.data, p.size, posllh_)) {
-        ++parse_.ubx_used;
-        assembler_.add(posllh_, t_rx_ns, out);
-        return;
-      }
-      break;
+      if (!dispatch_ubx(p, t_rx_ns, out)) return false;
+      ++parse_.ubx_used;
+      return true;
     case PacketType::Novatel:
-      if (parse_bestxyzb(p.data, p.size, bestxyz_)) {
-        ++parse_.novatel_used;
-        assembler_.add(bestxyz_, t_rx_ns, out);
-        return;
-      }
-      break;
+      if (!parse_bestxyzb(p.data, p.size, bestxyz_)) return false;
+      ++parse_.novatel_used;
+      assembler_.add(bestxyz_, t_rx_ns, out);
+      return true;
   }
-  ++parse_.unparsed;
+  return false;
+}
+
+bool GpsEpochDecoder::dispatch_ubx(const Packet& p, std::int64_t t_rx_ns, EpochSink& out) {
+  // Each parser rejects other classes and ids at once.
+  if (parse_nav_pvt(p.data, p.size, pvt_)) {
+    assembler_.add(pvt_, t_rx_ns, out);
+  } else if (parse_hnr_pvt(p.data, p.size, hnr_)) {
+    assembler_.add(hnr_, t_rx_ns, out);
+  } else if (parse_nav_sol(p.data, p.size, sol_)) {
+    assembler_.add(sol_, t_rx_ns, out);
+  } else if (parse_nav_posllh(p.data, p.size, posllh_)) {
+    assembler_.add(posllh_, t_rx_ns, out);
+  } else if (parse_nav_timegps(p.data, p.size, timegps_)) {
+    assembler_.add(timegps_, t_rx_ns, out);
+  } else if (parse_nav_timeutc(p.data, p.size, timeutc_)) {
+    assembler_.add(timeutc_, t_rx_ns, out);
+  } else {
+    return false;
+  }
+  return true;
 }
 
 }  // namespace navd::drv::gps

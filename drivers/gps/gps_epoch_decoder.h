@@ -8,6 +8,7 @@
 
 #include "drivers/gps/gps_assembler.h"
 #include "drivers/gps/gps_lexer.h"
+#include "drivers/gps/gps_tally.h"
 
 namespace navd::drv::gps {
 
@@ -34,19 +35,25 @@ class GpsEpochDecoder {
   const LexerCounters& lexer_counters() const { return lexer_.counters(); }
   const ParseCounters& parse_counters() const { return parse_; }
   const AssemblerCounters& assembler_counters() const { return assembler_.counters(); }
+  const PacketTally& tally() const { return tally_; }
 
  private:
   void drain(std::int64_t t_rx_ns, EpochSink& out);
-  void dispatch(const Packet& p, std::int64_t t_rx_ns, EpochSink& out);
+  bool dispatch(const Packet& p, std::int64_t t_rx_ns, EpochSink& out);
+  bool dispatch_ubx(const Packet& p, std::int64_t t_rx_ns, EpochSink& out);
 
   PacketLexer lexer_;
   EpochAssembler assembler_;
   ParseCounters parse_;
+  PacketTally tally_;
   // Parsed messages live here, not on the stack of each call: no per-packet setup cost.
   NmeaSentence nmea_;
   UbxNavPvt pvt_;
   UbxNavSol sol_;
   UbxNavPosllh posllh_;
+  UbxHnrPvt hnr_;
+  UbxNavTimegps timegps_;
+  UbxNavTimeutc timeutc_;
   NovatelBestxyz bestxyz_;
 };
 

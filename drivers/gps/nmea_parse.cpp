@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "drivers/gps/gps_epoch.h"
+
 namespace navd::drv::gps {
 namespace {
 
@@ -98,24 +100,49 @@ bool position(const Fields& f, int i, NmeaSentence& s) {
 
 GpsFix gga_quality(int q) {
   switch (q) {
-    case 1: return GpsFix::Single;
+    case 1: case 3: return GpsFix::Single;        // 3: PPS fix
     case 2: case 9: return GpsFix::Differential;  // 9: SBAS on some receivers
     case 4: return GpsFix::RtkFixed;
     case 5: return GpsFix::RtkFloat;
-    default: return GpsFix::None;  // 0 invalid, 3 PPS, 6 dead reckoning, 7 manual, 8 simulator
+    case 6: return GpsFix::DeadReckoning;
+    case 7: return GpsFix::Manual;
+    case 8: return GpsFix::Simulator;
+    default: return GpsFix::None;  // 0 invalid
   }
 }
 
-// RMC/VTG mode indicator (NMEA 2.3 on).
-GpsFix mode_fix(Field m) {
-  if (m.empty()) return GpsFix::Single;
-  switch (m.p[0]) {
+// The mode indicator of RMC, VTG, GLL (NMEA 2.3 on), one letter of GNS.
+GpsFix mode_letter(char m) {
+  switch (m) {
     case 'A': return GpsFix::Single;
-    case 'D': return GpsFix::Differential;
+    case 'D': case 'P': return GpsFix::Differential;  // P: precise (GNS)
     case 'R': return GpsFix::RtkFixed;
     case 'F': return GpsFix::RtkFloat;
-    default: return GpsFix::None;  // N not valid, E estimated, M manual, S simulator
+    case 'E': return GpsFix::DeadReckoning;
+    case 'M': return GpsFix::Manual;
+    case 'S': return GpsFix::Simulator;
+    default: return GpsFix::None;  // N not valid
   }
+}
+
+// Before NMEA 2.3 there is no mode: a valid status means a single fix.
+GpsFix mode_fix(Field m) { return m.empty() ? GpsFix::Single : mode_letter(m.p[0]); }
+
+// GNS gives one letter per constellation (GPS, GLONASS, Galileo, ...): the best one.
+GpsFix gns_mode(Field m) {
+  GpsFix best = GpsFix::None;
+  for (std::size_t i = 0; i < m.n; ++i) {
+    const GpsFix f = mode_letter(m.p[i]);
+    if (fix_rank(f) > fix_rank(best)) best = f;
+  }
+  return best;
+}
+
+// GGA and GNS altitude (MSL) and geoid separation; an empty separation leaves
+// the ellipsoidal height unknown.
+void heights(Field alt, Field sep, NmeaSentence& s) {
+  s.has_alt = to_double(alt, s.alt_msl_m);
+  s.has_geoid_sep = to_double(sep, s.geoid_sep_m);
 }
 
 bool parse_gga(const Fields& f, NmeaSentence& s) {
@@ -126,10 +153,29 @@ bool parse_gga(const Fields& f, NmeaSentence& s) {
   s.fix_valid = true;
   if (!to_int(f[6], s.num_sv)) s.num_sv = -1;
   if (!to_double(f[7], s.hdop)) s.hdop = -1.0;
-  s.has_alt = to_double(f[8], s.alt_msl_m);
-  // An empty separation means the receiver has no geoid: its altitude is then
-  // the ellipsoidal height (NMEA 0183, GGA note).
-  if (!to_double(f[10], s.geoid_sep_m)) s.geoid_sep_m = 0.0;
+  heights(f[8], f[10], s);
+  return true;
+}
+
+// "hhmmss.ss,llll.ll,a,yyyyy.yy,a,c--c,xx,x.x,x.x,x.x[,...]": time, position,
+// mode letters, satellites, HDOP, altitude, separation (NMEA 0183 v4.11).
+bool parse_gns(const Fields& f, NmeaSentence& s) {
+  if (!to_tod(f[0], s.tod_ms) || !position(f, 1, s)) return false;
+  s.has_tod = true;
+  s.fix = gns_mode(f[5]);
+  s.fix_valid = true;
+  if (!to_int(f[6], s.num_sv)) s.num_sv = -1;
+  if (!to_double(f[7], s.hdop)) s.hdop = -1.0;
+  heights(f[8], f[9], s);
+  return true;
+}
+
+// "llll.ll,a,yyyyy.yy,a,hhmmss.ss,A[,mode]": position, time, status.
+bool parse_gll(const Fields& f, NmeaSentence& s) {
+  if (!to_tod(f[4], s.tod_ms) || !position(f, 0, s)) return false;
+  s.has_tod = true;
+  s.fix = f[5].is('A') ? mode_fix(f[6]) : GpsFix::None;
+  s.fix_valid = true;
   return true;
 }
 
@@ -143,12 +189,14 @@ bool to_date_ddmmyy(Field f, NmeaDate& d) {
   return d.month >= 1 && d.month <= 12 && d.day >= 1 && d.day <= 31;
 }
 
+// A speed with an empty course is a speed alone; a zero speed needs no course.
 void velocity(Field speed_kn, Field course_deg, NmeaSentence& s) {
   double v, c = 0.0;
   if (!to_double(speed_kn, v)) return;
+  s.has_speed = true;
+  s.speed_mps = v * kKnotToMps;
   if (!to_double(course_deg, c) && v != 0.0) return;
   s.has_velocity = true;
-  s.speed_mps = v * kKnotToMps;
   s.course_rad = c * kDegToRad;
 }
 
@@ -207,6 +255,8 @@ NmeaType type_of(const char* t) {
   if (std::memcmp(t, "GST", 3) == 0) return NmeaType::Gst;
   if (std::memcmp(t, "GSA", 3) == 0) return NmeaType::Gsa;
   if (std::memcmp(t, "ZDA", 3) == 0) return NmeaType::Zda;
+  if (std::memcmp(t, "GLL", 3) == 0) return NmeaType::Gll;
+  if (std::memcmp(t, "GNS", 3) == 0) return NmeaType::Gns;
   return NmeaType::Other;
 }
 
@@ -230,6 +280,8 @@ bool parse_nmea(const std::uint8_t* data, std::size_t size, NmeaSentence& out) {
     case NmeaType::Gst: return parse_gst(f, out);
     case NmeaType::Gsa: return parse_gsa(f, out);
     case NmeaType::Zda: return parse_zda(f, out);
+    case NmeaType::Gll: return parse_gll(f, out);
+    case NmeaType::Gns: return parse_gns(f, out);
     case NmeaType::Other: break;
   }
   return false;

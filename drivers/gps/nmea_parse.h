@@ -1,6 +1,6 @@
 // NMEA 0183 sentence parsers (NMEA 0183 v4.11; field layouts as in the
-// "NMEA Revealed" reference by E. S. Raymond): GGA, RMC, VTG, GST, GSA, ZDA
-// of any talker (GP, GN, GL, GA, ...). Input: a whole sentence as the lexer
+// "NMEA Revealed" reference by E. S. Raymond): GGA, RMC, VTG, GST, GSA, ZDA,
+// GLL, GNS of any talker (GP, GN, GL, GA, ...). Input: a whole sentence as the lexer
 // found it ("$GPGGA,...*hh\r\n", checksum already verified). Angles are
 // returned in radians, speeds in m/s, times of day in ms.
 #pragma once
@@ -12,7 +12,8 @@
 
 namespace navd::drv::gps {
 
-enum class NmeaType : std::uint8_t { Other, Gga, Rmc, Vtg, Gst, Gsa, Zda };
+enum class NmeaType : std::uint8_t { Other, Gga, Rmc, Vtg, Gst, Gsa, Zda, Gll, Gns };
+constexpr int kNmeaTypes = 9;
 
 struct NmeaDate {
   int year = 0, month = 0, day = 0;
@@ -25,17 +26,17 @@ struct NmeaSentence {
   std::int64_t tod_ms = 0;  // UTC time of day
   bool has_date = false;    // RMC, ZDA
   NmeaDate date;
-  bool has_position = false;  // GGA, RMC
+  bool has_position = false;  // GGA, RMC, GLL, GNS
   double lat_rad = 0.0, lon_rad = 0.0;
-  GpsFix fix = GpsFix::None;  // GGA quality; RMC status/mode; GSA fix type 1 -> None
+  GpsFix fix = GpsFix::None;  // GGA quality; RMC/GLL status and mode; GNS modes; GSA type 1 -> None
   bool fix_valid = false;     // whether `fix` was stated by this sentence
-  // GGA
-  bool has_alt = false;
+  // GGA, GNS
+  bool has_alt = false, has_geoid_sep = false;
   double alt_msl_m = 0.0, geoid_sep_m = 0.0;
   int num_sv = -1;
   double hdop = -1.0;  // GGA, GSA
-  // RMC, VTG
-  bool has_velocity = false;
+  // RMC, VTG: has_speed alone when the course is empty
+  bool has_speed = false, has_velocity = false;
   double speed_mps = 0.0, course_rad = 0.0;
   // GST
   bool has_sigma = false;
@@ -45,7 +46,7 @@ struct NmeaSentence {
 };
 
 /// Parses a sentence; false (out untouched in meaning) when it is not one of
-/// the six types or a field that its type needs is malformed.
+/// the eight types or a field that its type needs is malformed.
 bool parse_nmea(const std::uint8_t* data, std::size_t size, NmeaSentence& out);
 
 }  // namespace navd::drv::gps

@@ -7,7 +7,8 @@ namespace navd::drv::gps {
 GpsFix novatel_fix(std::uint32_t sol_status, std::uint32_t pos_type) {
   if (sol_status != 0) return GpsFix::None;  // 0 SOL_COMPUTED
   switch (pos_type) {
-    case 16: case 19: case 53: return GpsFix::Single;  // SINGLE, PROPAGATED, INS_PSRSP
+    case 16: case 53: return GpsFix::Single;  // SINGLE, INS_PSRSP
+    case 19: return GpsFix::DeadReckoning;    // PROPAGATED: no new observations
     case 17: case 18: case 54: case 68: case 69: case 73: case 74: case 77: case 78:
       return GpsFix::Differential;  // PSRDIFF, WAAS, INS_PSRDIFF, PPP (converging) ...
     case 32: case 33: case 34: case 55: return GpsFix::RtkFloat;  // *_FLOAT, INS_RTKFLOAT

@@ -76,20 +76,25 @@ TEST(Assembler, LearnsTheCycleEnderAndThenHandsOnWithoutDelay) {
 
 Bytes zda(const char* tod) { return sentence("GPZDA,%s,13,12,2026,00,00", tod); }
 
-TEST(Assembler, RelearnsWhenTheEnderWasWrong) {
+TEST(Assembler, RelearnsWhenTheCycleChanges) {
   GpsEpochDecoder d(GpsProtocol::Nmea, 18);
   Epochs out;
-  // GGA alone (after a first ZDA for the date) teaches GGA as the ender;
-  // then the receiver adds RMC.
+  // ZDA + GGA, then GGA alone, then the receiver adds RMC after the GGA.
   const auto n = epochs_after_each(
       d, {zda("120000.00"), gga("120000.00"), gga("120001.00"), gga("120002.00"),
           rmc("120002.00"), gga("120003.00"), rmc("120003.00"), gga("120004.00"),
           rmc("120004.00")},
       out);
-  // GGA t1 closes t0 and, being the learned ender, itself; RMC t2 comes after
-  // t2 was handed on (late, counted) and makes the tracker relearn: RMC.
-  EXPECT_EQ(n, (std::vector<std::size_t>{0, 0, 2, 1, 0, 0, 1, 0, 1}));
+  // GGA t1 closes t0 and learns {ZDA, GGA}. t1 lacks a ZDA and waits as the
+  // previous epoch; GGA t3 closes it, two tags on, and learns {GGA}: t2 and
+  // t3 are then complete. RMC t3 comes after t3 was handed on (late, counted)
+  // and joins the cycle: t4 ends at its RMC.
+  EXPECT_EQ(n, (std::vector<std::size_t>{0, 0, 1, 0, 0, 3, 0, 0, 1}));
   EXPECT_EQ(d.assembler_counters().late, 1u);
+  ASSERT_EQ(out.v.size(), 5u);
+  EXPECT_TRUE(out.v[2].v_ne_mps);   // t2 waited for its RMC
+  EXPECT_FALSE(out.v[3].v_ne_mps);  // t3's came late
+  EXPECT_TRUE(out.v[4].v_ne_mps);
 }
 
 TEST(Assembler, DateCarriedAcrossMidnight) {

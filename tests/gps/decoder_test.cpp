@@ -124,9 +124,10 @@ TEST(GpsDecoder, EpochsBelowMinFixAreCountedNotHandedOn) {
   c.min_fix = GpsFix::RtkFloat;
   GpsDecoder dec(c);
   Readings out;
+  GpsEpoch e = reference_epoch();
   for (GpsFix f : {GpsFix::Single, GpsFix::Differential, GpsFix::RtkFloat, GpsFix::RtkFixed}) {
-    GpsEpoch e = reference_epoch();
     e.fix = f;
+    e.gps_ns += 100'000'000;  // one iTOW is one epoch
     Bytes b;
     encode_ubx_nav_pvt(e, b);
     dec.feed(serial(b, kMono0), out);

@@ -118,10 +118,10 @@ TEST(UbxParser, NavPvtFields) {
   UbxNavPvt m;
   ASSERT_TRUE(parse_nav_pvt(b.data(), b.size(), m));
   EXPECT_EQ(m.itow_ms, 302418000u);
-  EXPECT_EQ(m.year, 2026);
-  EXPECT_EQ(m.hour, 10);
-  EXPECT_EQ(m.nano, -250000);
-  EXPECT_TRUE(m.valid_date && m.valid_time && m.fully_resolved);
+  EXPECT_EQ(m.utc.year, 2026);
+  EXPECT_EQ(m.utc.hour, 10);
+  EXPECT_EQ(m.utc.nano, -250000);
+  EXPECT_TRUE(m.utc.valid_date && m.utc.valid_time && m.utc.fully_resolved);
   EXPECT_EQ(m.fix, GpsFix::RtkFixed);
   EXPECT_EQ(m.num_sv, 17);
   EXPECT_NEAR(m.lon_rad, deg(-114.0383), 1e-12);
@@ -189,9 +189,12 @@ TEST(UbxParser, NavSolAndPosllhFields) {
 }
 
 TEST(UbxParser, FixMapping) {
-  EXPECT_EQ(ubx_fix(3, 0x00, true), GpsFix::None);  // gnssFixOK clear
-  EXPECT_EQ(ubx_fix(1, 0x01, true), GpsFix::None);  // dead reckoning only
-  EXPECT_EQ(ubx_fix(5, 0x01, true), GpsFix::None);  // time only
+  // A position the receiver computed but does not vouch for is not "none".
+  EXPECT_EQ(ubx_fix(3, 0x00, true), GpsFix::Unverified);  // gnssFixOK clear
+  EXPECT_EQ(ubx_fix(2, 0x02, true), GpsFix::Unverified);
+  EXPECT_EQ(ubx_fix(1, 0x01, true), GpsFix::DeadReckoning);
+  EXPECT_EQ(ubx_fix(5, 0x01, true), GpsFix::TimeOnly);
+  EXPECT_EQ(ubx_fix(0, 0x00, true), GpsFix::None);
   EXPECT_EQ(ubx_fix(2, 0x01, true), GpsFix::Single);
   EXPECT_EQ(ubx_fix(3, 0x03, true), GpsFix::Differential);
   EXPECT_EQ(ubx_fix(3, 0x03 | 1 << 6, true), GpsFix::RtkFloat);
@@ -203,6 +206,7 @@ TEST(NovatelParser, FixMapping) {
   EXPECT_EQ(novatel_fix(1, 16), GpsFix::None);  // INSUFFICIENT_OBS
   EXPECT_EQ(novatel_fix(0, 0), GpsFix::None);
   EXPECT_EQ(novatel_fix(0, 16), GpsFix::Single);
+  EXPECT_EQ(novatel_fix(0, 19), GpsFix::DeadReckoning);  // PROPAGATED
   EXPECT_EQ(novatel_fix(0, 17), GpsFix::Differential);
   EXPECT_EQ(novatel_fix(0, 34), GpsFix::RtkFloat);
   EXPECT_EQ(novatel_fix(0, 50), GpsFix::RtkFixed);

@@ -1,5 +1,6 @@
-// navtool decode: the navigation epochs of a raw receiver capture as JSON
-// lines, like gpsd's gpsdecode (docs/gps.md); the lexer's counters on stderr.
+// navtool decode: the navigation epochs of a raw receiver capture, or of the
+// GPS stream of a recording, as JSON lines, like gpsd's gpsdecode
+// (docs/gps.md); a summary of what was decoded and ignored on stderr.
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -9,8 +10,10 @@
 #include <string>
 
 #include "drivers/gps/gps_epoch_decoder.h"
-#include "drivers/gps/gps_time.h"
+#include "drivers/gps/gps_json.h"
+#include "drivers/navlog/navlog_reader.h"
 #include "tools/navtool/commands.h"
+#include "tools/post/log_inputs.h"
 
 namespace {
 
@@ -19,61 +22,51 @@ namespace gps = navd::drv::gps;
 struct Opts {
   std::string file, protocol = "auto";
   int leap_seconds = 18;
+  bool log = false, protocol_given = false, leap_given = false;
 };
 
-constexpr double kRadToDeg = 180.0 / M_PI;
-
+// Lines gathered in a large buffer: one write per 64 KiB, not one per epoch.
 class JsonPrinter : public gps::EpochSink {
  public:
+  ~JsonPrinter() override { flush(); }
   void epoch(const gps::GpsEpoch& e) override {
-    char t[32];
-    gps::format_iso8601(gps::gps_ns_to_unix_ns(e.gps_ns, e.leap_s), t);
-    line_.clear();
-    add("{\"class\":\"TPV\",\"protocol\":\"%s\",\"time\":\"%s\"",
-        gps::protocol_name(e.protocol), t);
-    add(",\"gpsWeek\":%d,\"gpsTow\":%.3f,\"leapSeconds\":%d", gps::gps_week(e.gps_ns),
-        1e-9 * static_cast<double>(gps::gps_tow_ns(e.gps_ns)), e.leap_s);
-    add(",\"fix\":\"%s\"", gps::fix_name(e.fix));
-    add(",\"lat\":%.9f,\"lon\":%.9f", e.lat_rad * kRadToDeg, e.lon_rad * kRadToDeg);
-    opt(",\"altHAE\":%.3f", e.h_m);
-    opt(",\"altMSL\":%.3f", e.alt_msl_m);
-    if (e.v_ne_mps) add(",\"velN\":%.3f,\"velE\":%.3f", e.v_ne_mps->x(), e.v_ne_mps->y());
-    opt(",\"velD\":%.3f", e.v_d_mps);
-    if (e.num_sv) add(",\"nSat\":%d", *e.num_sv);
-    opt(",\"hdop\":%.2f", e.hdop);
-    opt(",\"vdop\":%.2f", e.vdop);
-    opt(",\"pdop\":%.2f", e.pdop);
-    if (e.sigma_r_n_m) {
-      add(",\"sigN\":%.3f,\"sigE\":%.3f,\"sigD\":%.3f", e.sigma_r_n_m->x(), e.sigma_r_n_m->y(),
-          e.sigma_r_n_m->z());
-    }
-    opt(",\"sigV\":%.3f", e.sigma_v_mps);
-    line_ += "}\n";
-    std::fputs(line_.c_str(), stdout);
+    if (n_ + gps::kMaxTpvChars > sizeof buf_) flush();
+    n_ += gps::format_tpv(e, buf_ + n_);
+  }
+  void flush() {
+    std::fwrite(buf_, 1, n_, stdout);
+    n_ = 0;
   }
 
  private:
-  template <class... A>
-  void add(const char* fmt, A... a) {
-    char b[256];
-    std::snprintf(b, sizeof b, fmt, a...);
-    line_ += b;
-  }
-  template <class T>
-  void opt(const char* fmt, const std::optional<T>& v) {
-    if (v) add(fmt, *v);
-  }
-  std::string line_;
+  char buf_[1 << 16];
+  std::size_t n_ = 0;
 };
 
-int do_decode(const Opts& o) {
+void summary(const std::string& file, const gps::GpsEpochDecoder& dec) {
+  const gps::LexerCounters& l = dec.lexer_counters();
+  const gps::AssemblerCounters& a = dec.assembler_counters();
+  std::cerr << "navtool decode: " << file << ": " << a.epochs << " epochs; packets: nmea "
+            << l.nmea << ", ubx " << l.ubx << ", novatel " << l.novatel << ", not used "
+            << dec.parse_counters().unparsed << "; checksum errors " << l.checksum_errors
+            << ", length errors " << l.length_errors << ", garbage bytes " << l.garbage_bytes
+            << "\n  epochs dropped: no time " << a.no_time << ", no position " << a.no_position
+            << ", NMEA beside binary " << a.nmea_ignored << "; held for a date " << a.held
+            << "; late messages " << a.late << "\n  by type (used/not used):";
+  const gps::PacketTally& t = dec.tally();
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    std::cerr << ' ' << gps::PacketTally::name(t[i]) << ' ' << t[i].used << '/' << t[i].not_used;
+  }
+  if (t.other() > 0) std::cerr << " other " << t.other();
+  std::cerr << "\n  not used: types not decoded, or fields malformed\n";
+}
+
+int decode_capture(const Opts& o, gps::GpsEpochDecoder& dec, JsonPrinter& printer) {
   std::ifstream in(o.file, std::ios::binary);
   if (!in) {
     std::cerr << "navtool decode: cannot read " << o.file << ": " << std::strerror(errno) << "\n";
     return 1;
   }
-  gps::GpsEpochDecoder dec(gps::parse_protocol(o.protocol.c_str()), o.leap_seconds);
-  JsonPrinter printer;
   char buf[65536];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     dec.feed(reinterpret_cast<const std::uint8_t*>(buf), static_cast<std::size_t>(in.gcount()), 0,
@@ -84,15 +77,37 @@ int do_decode(const Opts& o) {
     return 1;
   }
   dec.finish(0, printer);
-  const gps::LexerCounters& l = dec.lexer_counters();
-  const gps::AssemblerCounters& a = dec.assembler_counters();
-  std::cerr << "navtool decode: " << o.file << ": " << a.epochs << " epochs; packets: nmea "
-            << l.nmea << ", ubx " << l.ubx << ", novatel " << l.novatel << ", not used "
-            << dec.parse_counters().unparsed << "; checksum errors " << l.checksum_errors
-            << ", length errors " << l.length_errors << ", garbage bytes " << l.garbage_bytes
-            << "; epochs dropped: no time " << a.no_time << ", no position " << a.no_position
-            << "; late messages " << a.late << ", NMEA beside binary " << a.nmea_ignored << "\n";
   return 0;
+}
+
+// The recording's own GPS settings (its header's config) unless given on the command line.
+int decode_log(const Opts& o) {
+  const navd::NavdConfig cfg = navd::post::config_from_log(o.file);
+  const gps::GpsDecoderConfig& g = cfg.devices.gps;
+  gps::GpsEpochDecoder dec(o.protocol_given ? gps::parse_protocol(o.protocol.c_str()) : g.protocol,
+                           o.leap_given ? o.leap_seconds : g.leap_seconds);
+  JsonPrinter printer;
+  auto rd = navd::drv::navlog::NavlogReader::open(o.file);
+  std::int64_t t_ns = 0;
+  for (navd::drv::RawRecord r; rd.next(r);) {
+    if (r.stream != g.gps_stream || r.kind != navd::drv::RecordKind::SerialBytes) continue;
+    dec.feed(r.data, r.size, r.t_ns, printer);
+    t_ns = r.t_ns;
+  }
+  dec.finish(t_ns, printer);
+  printer.flush();
+  summary(o.file + " (stream " + std::to_string(g.gps_stream) + ")", dec);
+  return 0;
+}
+
+int do_decode(const Opts& o) {
+  if (o.log) return decode_log(o);
+  gps::GpsEpochDecoder dec(gps::parse_protocol(o.protocol.c_str()), o.leap_seconds);
+  JsonPrinter printer;
+  const int status = decode_capture(o, dec, printer);
+  printer.flush();
+  if (status == 0) summary(o.file, dec);
+  return status;
 }
 
 }  // namespace
@@ -103,12 +118,18 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   auto opts = std::make_shared<Opts>();
   sub->add_option("FILE", opts->file, "raw receiver bytes (NMEA, UBX, NovAtel binary)")
       ->required();
-  sub->add_option("--protocol", opts->protocol, "accept only this protocol")
-      ->check(CLI::IsMember({"auto", "nmea", "ubx", "novatel"}))
-      ->default_val("auto");
-  sub->add_option("--leap-seconds", opts->leap_seconds,
-                  "GPS - UTC until the receiver says (NAV-PVT)")
-      ->default_val(18)
-      ->check(CLI::Range(0, 100));
-  navd::tool::set_action(sub, [opts] { return do_decode(*opts); });
+  sub->add_flag("--log", opts->log,
+                "FILE is a navlog recording: decode its GPS stream with its header's settings");
+  auto* protocol = sub->add_option("--protocol", opts->protocol, "accept only this protocol")
+                       ->check(CLI::IsMember({"auto", "nmea", "ubx", "novatel"}))
+                       ->default_val("auto");
+  auto* leap = sub->add_option("--leap-seconds", opts->leap_seconds,
+                               "GPS - UTC until the receiver says (NAV-PVT, NAV-TIMEGPS)")
+                   ->default_val(18)
+                   ->check(CLI::Range(0, 100));
+  navd::tool::set_action(sub, [opts, protocol, leap] {
+    opts->protocol_given = protocol->count() > 0;
+    opts->leap_given = leap->count() > 0;
+    return do_decode(*opts);
+  });
 });

@@ -53,9 +53,9 @@ def tpv(protocol, gps_ms, fix, lat, lon, hae=None, msl=None, vel=None, vd=None, 
     s += ',"gpsWeek":%d,"gpsTow":%.3f,"leapSeconds":%d' % (gps_ms // 604800000,
                                                            (gps_ms % 604800000) / 1000.0, LEAP)
     s += ',"fix":"%s","lat":%.9f,"lon":%.9f' % (fix, lat, lon)
-    if hae is not None: s += ',"altHAE":%.3f' % hae
+    s += ',"altHAE":%.3f' % hae if hae is not None else ',"altHAE":null'
     if msl is not None: s += ',"altMSL":%.3f' % msl
-    if vel is not None: s += ',"velN":%.3f,"velE":%.3f' % vel
+    if vel is not None: s += ',"velN":%.3f,"velE":%.3f,"speed":%.3f' % (vel + (math.hypot(*vel),))
     if vd is not None: s += ',"velD":%.3f' % vd
     if nsat is not None: s += ',"nSat":%d' % nsat
     if hdop is not None: s += ',"hdop":%.2f' % hdop
@@ -195,8 +195,12 @@ if __name__ == "__main__":
     write("nmea_survey.nmea", n, ne)
     write("ubx_navpvt.ubx", u, ue)
     write("novatel_bestxyzb.gps", v, ve)
-    # Interleaved on one line: NMEA epochs until binary packets appear, then
-    # only the binary ones (auto mode); --protocol nmea keeps the NMEA ones.
+    # Interleaved on one line: an NMEA epoch, binary packets (the receiver
+    # switched: the open NMEA epoch is handed on), then NMEA again, whose
+    # first epoch is not handed on (binary packets came during it) and the
+    # next ones are (auto mode); --protocol nmea keeps all the NMEA ones.
     first_nmea_cycle = n[: n.index(b"$GPGGA", 30)]
-    write("mixed.bin", first_nmea_cycle + u + b"\x00garbage\xff" + v + n, ue + ve)
+    ne_lines = ne.splitlines(True)
+    write("mixed.bin", first_nmea_cycle + u + b"\x00garbage\xff" + v + n,
+          ne_lines[0] + ue + ve + "".join(ne_lines[1:]))
     open("mixed.bin.nmea.json", "w").write(ne)
