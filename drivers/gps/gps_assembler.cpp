@@ -16,6 +16,15 @@ constexpr std::int64_t kWeek_ns = kSecondsPerWeek * kNsPerS;
 constexpr std::int64_t kDay_ms = 86400000;
 // A binary epoch this close to the open NMEA one is the same instant printed twice.
 constexpr std::int64_t kSameInstant_ms = 500;
+constexpr std::int64_t kMaxBinaryStep_ms = 10000;
+
+// The signed step from b to a, times of day, taken the short way round midnight.
+std::int64_t tod_step(std::int64_t a_ms, std::int64_t b_ms) {
+  std::int64_t d = (a_ms - b_ms) % kDay_ms;
+  if (d > kDay_ms / 2) d -= kDay_ms;
+  if (d <= -kDay_ms / 2) d += kDay_ms;
+  return d;
+}
 
 }  // namespace
 
@@ -33,20 +42,28 @@ void EpochAssembler::hand_on(const GpsEpoch& e, EpochSink& out) {
 // one printing both loses the NMEA copy of the instant.
 void EpochAssembler::binary_seen(std::int64_t tow_ms, EpochSink& out) {
   if (nmea_beside_binary_) return;
-  const bool nmea_live = !binary_seen_ || nmea_closes_since_binary_ >= 2;
-  const std::int64_t utc_tod_ms = ((tow_ms - leap_s_ * 1000LL) % kDay_ms + kDay_ms) % kDay_ms;
+  const std::int64_t tod_ms = ((tow_ms - leap_s_ * 1000LL) % kDay_ms + kDay_ms) % kDay_ms;
   for (NmeaOpen* o : {&nmea_prev_, &nmea_}) {
-    if (!nmea_live || !o->has_tod) continue;
-    const std::int64_t d = std::abs(utc_tod_ms - o->tod_ms);
-    if (std::min(d, kDay_ms - d) < kSameInstant_ms) {
+    if (!nmea_live_ || !o->has_tod) continue;
+    if (std::abs(tod_step(tod_ms, o->tod_ms)) < kSameInstant_ms) {
       o->has_tod = false;
       ++counters_.nmea_ignored;
     } else {
       close_nmea(*o, out);
     }
   }
+  const std::int64_t step = tod_step(tod_ms, binary_tod_ms_);
+  if (binary_seen_ && step > 0 && step < kMaxBinaryStep_ms) binary_step_ms_ = step;
   binary_seen_ = true;
-  nmea_closes_since_binary_ = 0;
+  binary_tod_ms_ = tod_ms;
+  nmea_live_ = false;
+}
+
+bool EpochAssembler::beside_binary(std::int64_t tod_ms) {
+  if (!binary_seen_ || nmea_beside_binary_) return false;
+  nmea_live_ = tod_step(tod_ms, binary_tod_ms_) > binary_step_ms_ * 3 / 2;
+  if (!nmea_live_) ++counters_.nmea_ignored;
+  return !nmea_live_;
 }
 
 void EpochAssembler::note_time(std::int64_t gps_ns) {

@@ -17,8 +17,10 @@
 //   NAV-TIMEUTC when the receiver says it is fully resolved, else the
 //   configured value; NMEA times are converted with the latest one.
 // - Auto mode: while binary navigation messages come, NMEA epochs are not
-//   handed on (a u-blox printing both would give every epoch twice); two
-//   NMEA epochs without binary messages between them make NMEA live again.
+//   handed on (a u-blox printing both would give every epoch twice): those
+//   up to 1.5 binary steps after the last binary message; later ones are
+//   (the receiver switched to NMEA). When binary messages begin, the open
+//   NMEA epoch is handed on unless it is the same instant.
 #pragma once
 
 #include <cstdint>
@@ -107,12 +109,16 @@ class EpochAssembler {
   // gps_assembler.cpp
   void hand_on(const GpsEpoch& e, EpochSink& out);
   void binary_seen(std::int64_t tow_ms, EpochSink& out);
+  bool beside_binary(std::int64_t tod_ms);
   bool week_for(std::uint32_t itow_ms, int& week) const;
   void note_time(std::int64_t gps_ns);
 
   int leap_s_;
   bool nmea_beside_binary_, binary_seen_ = false;
-  int nmea_closes_since_binary_ = 0;
+  bool nmea_live_ = true;  // NMEA epochs are handed on (auto mode)
+  // The UTC time of day of the last binary navigation message and the step
+  // between its instants: NMEA epochs up to 1.5 steps after it are its copies.
+  std::int64_t binary_tod_ms_ = 0, binary_step_ms_ = 1000;
   CycleTracker nmea_cycle_, ubx_cycle_;
   NmeaOpen nmea_, nmea_prev_;  // the open epoch and the previous one, still incomplete
   UbxOpen ubx_, ubx_prev_;

@@ -79,10 +79,7 @@ void EpochAssembler::merge_nmea(const NmeaSentence& s, std::int64_t t_rx_ns, Nme
 void EpochAssembler::close_nmea(NmeaOpen& o, EpochSink& out) {
   if (!o.has_tod) return;
   o.has_tod = false;  // handed on (or dropped) once
-  if (binary_seen_ && !nmea_beside_binary_ && ++nmea_closes_since_binary_ < 2) {
-    ++counters_.nmea_ignored;
-    return;
-  }
+  if (beside_binary(o.tod_ms)) return;
   if (o.has_date) nmea_date(o.day, o.tod_ms, out);
   if (!o.has_position) {
     ++counters_.no_position;

@@ -196,11 +196,10 @@ if __name__ == "__main__":
     write("ubx_navpvt.ubx", u, ue)
     write("novatel_bestxyzb.gps", v, ve)
     # Interleaved on one line: an NMEA epoch, binary packets (the receiver
-    # switched: the open NMEA epoch is handed on), then NMEA again, whose
-    # first epoch is not handed on (binary packets came during it) and the
-    # next ones are (auto mode); --protocol nmea keeps all the NMEA ones.
+    # switched: the open NMEA epoch is handed on, not the same instant), then
+    # NMEA again, long after the binary instants (switched back: handed on);
+    # --protocol nmea keeps only the NMEA ones.
     first_nmea_cycle = n[: n.index(b"$GPGGA", 30)]
-    ne_lines = ne.splitlines(True)
-    write("mixed.bin", first_nmea_cycle + u + b"\x00garbage\xff" + v + n,
-          ne_lines[0] + ue + ve + "".join(ne_lines[1:]))
+    ne_first = ne.splitlines(True)[0]
+    write("mixed.bin", first_nmea_cycle + u + b"\x00garbage\xff" + v + n, ne_first + ue + ve + ne)
     open("mixed.bin.nmea.json", "w").write(ne)
