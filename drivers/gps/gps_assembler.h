@@ -79,7 +79,7 @@ class EpochAssembler {
   };
   struct Held {
     GpsEpoch e;
-    std::int64_t tod_ms = 0, day = 0;
+    std::int64_t tod_ms = 0;
   };
   // Which UBX message gave a field group: a better one overwrites it.
   enum class UbxSource : std::uint8_t { None, Sol, Posllh, Hnr, Pvt };

@@ -96,23 +96,25 @@ void EpochAssembler::close_nmea(NmeaOpen& o, EpochSink& out) {
   }
 }
 
-// A date for the instant tod_ms: the held epochs, all older, are dated
-// backwards from it (a day earlier where their time of day is later) and handed on.
+// A date for the instant tod_ms: the held epochs, all within half a day of
+// it, are dated from it (the day before or after where the step crosses
+// midnight) and handed on.
 void EpochAssembler::nmea_date(std::int64_t day, std::int64_t tod_ms, EpochSink& out) {
-  std::int64_t d = day, t = tod_ms;
-  for (auto h = held_.rbegin(); h != held_.rend(); ++h) {
-    if (h->tod_ms > t) --d;
-    t = h->tod_ms;
-    h->day = d;
-  }
   for (const Held& h : held_) {
+    std::int64_t step = (h.tod_ms - tod_ms) % kDay_ms;
+    if (step >= kHalfDay_ms) step -= kDay_ms;
+    if (step < -kHalfDay_ms) step += kDay_ms;
+    const std::int64_t ms = day * kDay_ms + tod_ms + step;
+    const std::int64_t h_day = ms >= 0 ? ms / kDay_ms : (ms - kDay_ms + 1) / kDay_ms;
     ++counters_.held;
-    hand_on_nmea(h.e, h.day, h.tod_ms, out);
+    hand_on_nmea(h.e, h_day, ms - h_day * kDay_ms, out);
+  }
+  if (held_.empty()) {
+    has_day_ = true;
+    last_day_ = day;
+    last_tod_ms_ = tod_ms;
   }
   held_.clear();
-  has_day_ = true;
-  last_day_ = day;
-  last_tod_ms_ = tod_ms;
 }
 
 // The last date carries while time runs forward by less than half a day,
@@ -144,7 +146,7 @@ void EpochAssembler::hold(const NmeaOpen& o) {
     held_.erase(held_.begin());
     ++counters_.no_time;
   }
-  held_.push_back(Held{o.e, o.tod_ms, 0});
+  held_.push_back(Held{o.e, o.tod_ms});
 }
 
 void EpochAssembler::hand_on_nmea(GpsEpoch e, std::int64_t day, std::int64_t tod_ms,

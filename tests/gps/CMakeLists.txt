@@ -7,3 +7,16 @@ navd_add_test(test_gps LABEL unit
   LIBS navdrivers)
 target_include_directories(test_gps PRIVATE ${CMAKE_SOURCE_DIR}/tests/filter)
 add_dependencies(test_gps navtool)
+
+# The regression corpus: one ctest per capture, its output against <capture>.chk.
+file(GLOB _gps_corpus CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/tests/data/gps/corpus/*.nmea ${CMAKE_SOURCE_DIR}/tests/data/gps/corpus/*.ubx
+     ${CMAKE_SOURCE_DIR}/tests/data/gps/corpus/*.bin ${CMAKE_SOURCE_DIR}/tests/data/gps/corpus/*.navlog)
+foreach(_c ${_gps_corpus})
+  get_filename_component(_n ${_c} NAME)
+  add_test(NAME gps_corpus.${_n}
+           COMMAND ${CMAKE_COMMAND} -DNAVTOOL=$<TARGET_FILE:navtool>
+                   -DDIR=${CMAKE_SOURCE_DIR}/tests/data/gps/corpus -DCAPTURE=${_n}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/corpus_check.cmake)
+  set_tests_properties(gps_corpus.${_n} PROPERTIES LABELS unit)
+endforeach()

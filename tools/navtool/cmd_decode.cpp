@@ -35,6 +35,7 @@ class JsonPrinter : public gps::EpochSink {
   }
   void flush() {
     std::fwrite(buf_, 1, n_, stdout);
+    std::fflush(stdout);
     n_ = 0;
   }
 
