@@ -1,7 +1,7 @@
 # alloc_counter.cpp (tests/filter) interposes malloc to check that decoding
 # allocates nothing; capture_test runs the navtool binary.
 navd_add_test(test_gps LABEL unit
-  SOURCES lexer_test.cpp documented_test.cpp parser_test.cpp assembler_test.cpp
+  SOURCES lexer_test.cpp documented_test.cpp parser_test.cpp assembler_test.cpp receiver_test.cpp
           roundtrip_test.cpp clock_test.cpp decoder_test.cpp setup_test.cpp capture_test.cpp
           ${CMAKE_SOURCE_DIR}/tests/filter/alloc_counter.cpp
   LIBS navdrivers)

@@ -19,11 +19,11 @@ KNOT = 1852.0 / 3600.0
 FIX = {0: "none", 1: "single", 2: "differential", 4: "rtk_fixed", 5: "rtk_float"}
 
 
-def nmea(body):
+def nmea(body, end="\r\n"):
     ck = 0
     for c in body:
         ck ^= ord(c)
-    return ("$%s*%02X\r\n" % (body, ck)).encode()
+    return ("$%s*%02X%s" % (body, ck, end)).encode()
 
 
 def ubx(cls, mid, payload):

@@ -11,25 +11,17 @@ Run: python3 make_corpus.py   (from this folder)
 """
 import calendar
 import math
+import os
 import struct
+import sys
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from make_captures import nmea, ubx  # noqa: E402  (the shared framing)
 
 KNOT = 1852.0 / 3600.0
 GPS_EPOCH_UNIX = 315964800
 
-
-def nmea(body, end="\r\n"):
-    ck = 0
-    for c in body:
-        ck ^= ord(c)
-    return ("$%s*%02X%s" % (body, ck, end)).encode()
-
-
-def ubx(cls, mid, payload):
-    a = b = 0
-    for x in bytes([cls, mid]) + struct.pack("<H", len(payload)) + payload:
-        a = (a + x) & 255
-        b = (b + a) & 255
-    return b"\xb5\x62" + bytes([cls, mid]) + struct.pack("<H", len(payload)) + payload + bytes([a, b])
 
 
 def hhmmss(tod_s):
