@@ -18,15 +18,34 @@ class Line {
  public:
   explicit Line(char* buf) : p_(buf) {}
 
-  Line& text(const char* s) {
+  template <std::size_t N>
+  Line& text(const char (&s)[N]) {  // a literal: its length is known
+    std::memcpy(p_, s, N - 1);
+    p_ += N - 1;
+    return *this;
+  }
+  Line& name(const char* s) {
     const std::size_t n = std::strlen(s);
     std::memcpy(p_, s, n);
+    p_ += n;
+    return *this;
+  }
+  Line& digits(int v, int n) {  // v >= 0 in exactly n digits
+    for (int i = n - 1; i >= 0; --i, v /= 10) p_[i] = static_cast<char>('0' + v % 10);
     p_ += n;
     return *this;
   }
   Line& integer(long long v) {
     p_ = std::to_chars(p_, p_ + 24, v).ptr;
     return *this;
+  }
+  // "YYYY-MM-DDThh:mm:ss.sssZ", milliseconds rounded down (as format_iso8601).
+  Line& iso8601(std::int64_t unix_ns) {
+    const UtcParts u = utc_parts(unix_ns);
+    const int ms = u.ms_of_day;
+    digits(u.date.year, 4).text("-").digits(u.date.month, 2).text("-").digits(u.date.day, 2);
+    text("T").digits(ms / 3600000, 2).text(":").digits(ms / 60000 % 60, 2);
+    return text(":").digits(ms / 1000 % 60, 2).text(".").digits(ms % 1000, 3).text("Z");
   }
   // "%.{decimals}f"
   Line& fixed(double v, int decimals) {
@@ -45,8 +64,12 @@ class Line {
     while (n > 0) *p_++ = digits[--n];
     return *this;
   }
-  Line& field(const char* key, double v, int decimals) { return text(key).fixed(v, decimals); }
-  Line& field(const char* key, const std::optional<double>& v, int decimals) {
+  template <std::size_t N>
+  Line& field(const char (&key)[N], double v, int decimals) {
+    return text(key).fixed(v, decimals);
+  }
+  template <std::size_t N>
+  Line& field(const char (&key)[N], const std::optional<double>& v, int decimals) {
     return v ? field(key, *v, decimals) : *this;
   }
   std::size_t size(const char* buf) const { return static_cast<std::size_t>(p_ - buf); }
@@ -58,14 +81,13 @@ class Line {
 }  // namespace
 
 std::size_t format_tpv(const GpsEpoch& e, char* buf) {
-  char t[32];
-  format_iso8601(gps_ns_to_unix_ns(e.gps_ns, e.leap_s), t);
   Line l(buf);
-  l.text("{\"class\":\"TPV\",\"protocol\":\"").text(protocol_name(e.protocol));
-  l.text("\",\"time\":\"").text(t).text("\",\"gpsWeek\":").integer(gps_week(e.gps_ns));
+  l.text("{\"class\":\"TPV\",\"protocol\":\"").name(protocol_name(e.protocol));
+  l.text("\",\"time\":\"").iso8601(gps_ns_to_unix_ns(e.gps_ns, e.leap_s));
+  l.text("\",\"gpsWeek\":").integer(gps_week(e.gps_ns));
   l.field(",\"gpsTow\":", 1e-9 * static_cast<double>(gps_tow_ns(e.gps_ns)), 3);
   l.text(",\"leapSeconds\":").integer(e.leap_s);
-  l.text(",\"fix\":\"").text(fix_name(e.fix)).text("\"");
+  l.text(",\"fix\":\"").name(fix_name(e.fix)).text("\"");
   l.field(",\"lat\":", e.lat_rad * kRadToDeg, 9).field(",\"lon\":", e.lon_rad * kRadToDeg, 9);
   // Unknown, said so: an MSL altitude is never given for an ellipsoidal height.
   if (e.h_m) {

@@ -14,6 +14,38 @@ constexpr std::uint8_t kUbxSync1 = 0xB5, kUbxSync2 = 0x62;
 constexpr std::uint8_t kNovSync1 = 0xAA, kNovSync2 = 0x44, kNovSync3 = 0x12;
 constexpr std::size_t kNovMinHeader = 28;  // the OEM4-family long header
 
+// The reflected CRC-32 (0xEDB88320) byte table.
+struct CrcTable {
+  std::uint32_t t[256];
+  CrcTable() {
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+  }
+};
+
+// zlib's operators that shift a CRC register over n zero bytes, for every
+// length a packet can have.
+struct CrcShifts {
+  uLong op[PacketLexer::kMaxPacket + 1];
+  CrcShifts() {
+    for (std::size_t n = 0; n <= PacketLexer::kMaxPacket; ++n) {
+      op[n] = crc32_combine_gen(static_cast<z_off_t>(n));
+    }
+  }
+};
+
+const CrcTable& crc_table() {
+  static const CrcTable t;
+  return t;
+}
+const CrcShifts& crc_shifts() {
+  static const CrcShifts s;
+  return s;
+}
+
 int hex_value(std::uint8_t c) {
   if (c >= '0' && c <= '9') return c - '0';
   if (c >= 'A' && c <= 'F') return c - 'A' + 10;
@@ -47,20 +79,36 @@ std::uint16_t ubx_checksum(const std::uint8_t* data, std::size_t n) {
   return static_cast<std::uint16_t>(a | (b << 8));
 }
 
-PacketLexer::PacketLexer(LexerProtocols accept) : accept_(accept) {}
+PacketLexer::PacketLexer(LexerProtocols accept) : accept_(accept) {
+  crc_table();  // built here, not on the first packet
+  crc_shifts();
+}
+
+// The running sums and CRCs move with their bytes when the buffer is compacted.
+void PacketLexer::move_running(std::size_t by) {
+  rescan_end_ = rescan_end_ > by ? rescan_end_ - by : 0;
+  if (sums_from_ >= by) {
+    std::memmove(sum1_ + sums_from_ - by, sum1_ + sums_from_, sums_to_ - sums_from_ + 1);
+    std::memmove(sum2_ + sums_from_ - by, sum2_ + sums_from_, sums_to_ - sums_from_ + 1);
+    sums_from_ -= by;
+    sums_to_ -= by;
+  } else {
+    sums_from_ = sums_to_ = 0;
+  }
+  if (crc_from_ >= by) {
+    std::memmove(crc_ + crc_from_ - by, crc_ + crc_from_, (crc_to_ - crc_from_ + 1) * sizeof crc_[0]);
+    crc_from_ -= by;
+    crc_to_ -= by;
+  } else {
+    crc_from_ = crc_to_ = 0;
+  }
+}
 
 std::size_t PacketLexer::push(const std::uint8_t* data, std::size_t n) {
   eof_ = false;
   if (head_ > 0 && end_ + n > sizeof buf_) {
     std::memmove(buf_, buf_ + head_, end_ - head_);
-    if (sums_from_ >= head_) {  // the sums move with their bytes
-      std::memmove(sum1_ + sums_from_ - head_, sum1_ + sums_from_, sums_to_ - sums_from_ + 1);
-      std::memmove(sum2_ + sums_from_ - head_, sum2_ + sums_from_, sums_to_ - sums_from_ + 1);
-      sums_from_ -= head_;
-      sums_to_ -= head_;
-    } else {
-      sums_from_ = sums_to_ = 0;
-    }
+    move_running(head_);
     cur_ -= head_;
     end_ -= head_;
     head_ = 0;
@@ -81,7 +129,7 @@ bool PacketLexer::next(Packet& out) {
   for (;;) {
     if (cur_ >= end_) {
       if (state_ == State::Ground) {
-        head_ = cur_ = end_ = sums_from_ = sums_to_ = 0;
+        head_ = cur_ = end_ = sums_from_ = sums_to_ = crc_from_ = crc_to_ = rescan_end_ = 0;
         return false;
       }
       if (!eof_) return false;
@@ -222,8 +270,11 @@ PacketLexer::Step PacketLexer::ubx_body() {
     return Step::More;
   }
   cur_ = head_ + need_;
-  if (ubx_checksum_of(head_ + 2, cur_ - 2) != get_le<std::uint16_t>(buf_ + cur_ - 2)) {
+  const std::uint16_t ck = head_ < rescan_end_ ? ubx_checksum_of(head_ + 2, cur_ - 2)
+                                               : ubx_checksum(buf_ + head_ + 2, need_ - 4);
+  if (ck != get_le<std::uint16_t>(buf_ + cur_ - 2)) {
     ++counters_.checksum_errors;
+    rescan_end_ = cur_;
     return Step::Fail;
   }
   return Step::Accept;
@@ -238,6 +289,20 @@ std::uint16_t PacketLexer::ubx_checksum_of(std::size_t begin, std::size_t end) {
   const auto a = static_cast<std::uint8_t>(sum1_[end] - sum1_[begin]);
   const auto b = static_cast<std::uint8_t>(sum2_[end] - sum2_[begin] - (end - begin) * sum1_[begin]);
   return static_cast<std::uint16_t>(a | (b << 8));
+}
+
+std::uint32_t PacketLexer::novatel_crc_of(std::size_t begin, std::size_t end) {
+  if (begin < crc_from_ || begin > crc_to_) {
+    crc_from_ = crc_to_ = begin;
+    crc_[begin] = 0;
+  }
+  const std::uint32_t* t = crc_table().t;
+  for (; crc_to_ < end; ++crc_to_) {
+    const std::uint32_t c = crc_[crc_to_];
+    crc_[crc_to_ + 1] = t[(c ^ buf_[crc_to_]) & 0xFF] ^ (c >> 8);
+  }
+  return crc_[end] ^ static_cast<std::uint32_t>(
+                         crc32_combine_op(crc_[begin], 0, crc_shifts().op[end - begin]));
 }
 
 PacketLexer::Step PacketLexer::novatel_body() {
@@ -259,8 +324,11 @@ PacketLexer::Step PacketLexer::novatel_body() {
     return Step::More;
   }
   cur_ = head_ + need_;
-  if (novatel_crc32(buf_ + head_, need_ - 4) != get_le<std::uint32_t>(buf_ + cur_ - 4)) {
+  const std::uint32_t crc = head_ < rescan_end_ ? novatel_crc_of(head_, cur_ - 4)
+                                                : novatel_crc32(buf_ + head_, need_ - 4);
+  if (crc != get_le<std::uint32_t>(buf_ + cur_ - 4)) {
     ++counters_.checksum_errors;
+    rescan_end_ = cur_;
     return Step::Fail;
   }
   return Step::Accept;

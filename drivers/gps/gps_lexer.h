@@ -15,9 +15,12 @@
 // length sends the machine back to the ground state and rescans from the byte
 // after the failed packet's first sync byte, so a real packet hidden inside a
 // false start is found. Bytes outside packets are counted as garbage.
-// Rescanning costs O(1) per false start: UBX checksums come from running
-// (prefix) Fletcher sums over the buffer, so a stream of false maximum-length
-// headers is lexed in linear time. No allocation after construction.
+// Rescanning costs O(1) per false start: inside the bytes of a binary
+// packet whose checksum failed, UBX checksums come from running (prefix)
+// Fletcher sums over the buffer and NovAtel CRCs from running CRCs (a range's
+// CRC is the end's running CRC xor the start's shifted over the range), so a
+// stream of false maximum-length headers is lexed in linear time. No
+// allocation after construction.
 #pragma once
 
 #include <cstddef>
@@ -93,6 +96,8 @@ class PacketLexer {
   Step novatel_body();
   void fail();
   std::uint16_t ubx_checksum_of(std::size_t begin, std::size_t end);
+  std::uint32_t novatel_crc_of(std::size_t begin, std::size_t end);
+  void move_running(std::size_t by);
 
   LexerProtocols accept_;
   State state_ = State::Ground;
@@ -107,6 +112,10 @@ class PacketLexer {
   // base value works, only differences are used.
   std::size_t sums_from_ = 0, sums_to_ = 0;
   std::uint8_t sum1_[2 * kMaxPacket + 1]{}, sum2_[2 * kMaxPacket + 1]{};
+  std::size_t rescan_end_ = 0;  // end of the last binary packet whose checksum failed
+  // Running CRC-32 register (no conditioning), valid from crc_from_ to crc_to_.
+  std::size_t crc_from_ = 0, crc_to_ = 0;
+  std::uint32_t crc_[2 * kMaxPacket + 1]{};
 };
 
 }  // namespace navd::drv::gps

@@ -36,18 +36,22 @@ std::int64_t gps_ns_to_unix_ns(std::int64_t gps_ns, int leap_s) {
   return gps_ns + (kGpsEpochUnix_s - leap_s) * kNsPerS;
 }
 
-int format_iso8601(std::int64_t unix_ns, char* buf) {
+UtcParts utc_parts(std::int64_t unix_ns) {
   std::int64_t day = unix_ns / (86400 * kNsPerS);
   std::int64_t rem = unix_ns - day * 86400 * kNsPerS;
   if (rem < 0) {
     rem += 86400 * kNsPerS;
     --day;
   }
-  const CivilDate d = civil_from_days(day);
-  const std::int64_t ms = rem / 1000000;
+  return {civil_from_days(day), static_cast<int>(rem / 1000000)};
+}
+
+int format_iso8601(std::int64_t unix_ns, char* buf) {
+  const UtcParts u = utc_parts(unix_ns);
+  const CivilDate& d = u.date;
+  const int ms = u.ms_of_day;
   return std::snprintf(buf, 25, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", d.year, d.month, d.day,
-                       static_cast<int>(ms / 3600000), static_cast<int>(ms / 60000 % 60),
-                       static_cast<int>(ms / 1000 % 60), static_cast<int>(ms % 1000));
+                       ms / 3600000, ms / 60000 % 60, ms / 1000 % 60, ms % 1000);
 }
 
 }  // namespace navd::drv::gps

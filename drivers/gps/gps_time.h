@@ -40,6 +40,13 @@ inline std::int64_t gps_from_week_tow(int week, std::int64_t tow_ns) {
   return static_cast<std::int64_t>(week) * kSecondsPerWeek * kNsPerS + tow_ns;
 }
 
+/// The civil date and the millisecond of the day (rounded down) of a Unix time.
+struct UtcParts {
+  CivilDate date;
+  int ms_of_day = 0;
+};
+UtcParts utc_parts(std::int64_t unix_ns);
+
 /// Writes "YYYY-MM-DDThh:mm:ss.sssZ" (millisecond resolution, rounded down)
 /// of a Unix time into buf (at least 25 bytes); returns the length.
 int format_iso8601(std::int64_t unix_ns, char* buf);

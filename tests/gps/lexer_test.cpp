@@ -87,6 +87,16 @@ std::vector<Case> cases() {
     false_headers.insert(false_headers.end(), {0xB5, 0x62, 0x01, 0x07, 0xF8, 0x0F});
   }
   const Bytes hidden = cat({false_headers, P, N, P});
+  Bytes false_novatel;
+  for (int i = 0; i < 900; ++i) {
+    false_novatel.insert(false_novatel.end(),
+                         {0xAA, 0x44, 0x12, 0x1C, 0xF1, 0x00, 0x00, 0x20, 0xE0, 0x0F});
+  }
+  const Bytes hidden_v = cat({false_novatel, V, N, V});
+  std::uint64_t complete_novatel = 0;
+  for (std::size_t at = 0; at < false_novatel.size(); at += 10) {
+    if (at + 4096 <= hidden_v.size()) ++complete_novatel;
+  }
   std::uint64_t complete_headers = 0;
   for (std::size_t at = 0; at < false_headers.size(); at += 6) {
     if (at + 4096 <= hidden.size()) ++complete_headers;
@@ -123,6 +133,8 @@ std::vector<Case> cases() {
        std::strlen(doc::kGga) + 4},
       {"false_long_ubx_headers", hidden, {P, N, P}, 1, 2, 0, complete_headers, 0,
        false_headers.size()},
+      {"false_long_novatel_headers", hidden_v, {V, N, V}, 1, 0, 2, complete_novatel, 0,
+       false_novatel.size()},
       {"nmea_only_accepted", cat({N, U, V}), {N}, 1, 0, 0, 0, 0, U.size() + V.size(),
        LexerProtocols{true, false, false}},
   };
