@@ -53,7 +53,7 @@ void GpsDecoder::mark_stale(std::int64_t) {
 }
 
 void GpsDecoder::epoch(const GpsEpoch& e) {
-  if (!e.h_m) {  // RMC without GGA: no height to hand on
+  if (!e.h_m) {  // no ellipsoidal height (RMC or GLL alone, an empty geoid separation)
     ++no_height_;
     return;
   }

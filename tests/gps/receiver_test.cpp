@@ -327,8 +327,9 @@ TEST(Receiver, UbxToNmeaSwitchKeepsTheNmeaEpochs) {
   EXPECT_EQ(unix_of(e[3]), utc_ns(2026, 6, 11, 4));
 }
 
+// The switch comes before second 1's ZDA: its epoch is still open.
 TEST(Receiver, NmeaToUbxSwitchKeepsTheOpenNmeaEpoch) {
-  const auto e = decode_all(cat({gga(0), rmc(0), gga(1), rmc(1), nav_pvt(5), nav_pvt(6)}));
+  const auto e = decode_all(cat({gga(0), rmc(0), zda(0), gga(1), rmc(1), nav_pvt(5), nav_pvt(6)}));
   ASSERT_EQ(e.size(), 4u);
   EXPECT_EQ(e[1].protocol, GpsProtocol::Nmea);
   EXPECT_EQ(unix_of(e[1]), utc_ns(2026, 6, 11, 1));
