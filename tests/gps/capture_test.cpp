@@ -88,6 +88,19 @@ TEST(CaptureErrors, UnreadableFileIsAClearError) {
   EXPECT_NE(r.err.find("no_such_capture.bin"), std::string::npos) << r.err;
 }
 
+TEST(CaptureErrors, LogThatIsNotANavlogIsAClearError) {
+  const Result r = decode("--log " + data("mixed.bin"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("not a navlog"), std::string::npos) << r.err;
+}
+
+TEST(CaptureSummary, CountsEachTypeAndWhatWasNotUsed) {
+  const Result r = decode(data("ubx_navpvt.ubx"));
+  EXPECT_NE(r.err.find("by type (used/not used): NAV-PVT 4/0 UBX 0A-04 0/1"), std::string::npos)
+      << r.err;
+}
+
 TEST(CaptureErrors, UnknownProtocolIsRefused) {
   const Result r = decode("--protocol sirf " + data("mixed.bin"));
   EXPECT_NE(r.status, 0);
