@@ -55,7 +55,8 @@ std::vector<std::uint8_t> stream(gps::GpsProtocol p) {
 // NovAtel: 4064 message bytes), none of them real.
 std::vector<std::uint8_t> false_headers(gps::GpsProtocol p) {
   const std::vector<std::uint8_t> ubx{0xB5, 0x62, 0x01, 0x07, 0xF8, 0x0F};
-  const std::vector<std::uint8_t> novatel{0xAA, 0x44, 0x12, 0x1C, 0xF1, 0x00, 0x00, 0x20, 0xE0, 0x0F};
+  const std::vector<std::uint8_t> novatel{0xAA, 0x44, 0x12, 0x1C, 0xF1,
+                                          0x00, 0x00, 0x20, 0xE0, 0x0F};
   const std::vector<std::uint8_t>& h = p == gps::GpsProtocol::Ubx ? ubx : novatel;
   std::vector<std::uint8_t> out;
   while (out.size() < (1u << 20)) out.insert(out.end(), h.begin(), h.end());

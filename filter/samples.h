@@ -21,9 +21,9 @@ struct ImuSample {
   Eigen::Vector3d temp_a_C = Eigen::Vector3d::Zero();  // accelerometer temperature sensors
 };
 
-/// GPS fix quality, numbered as in the gps.csv `fix` column (GGA's quality
-/// indicator where it has the class). The classes from DeadReckoning on are
-/// not measurements of the antenna's position (docs/gps.md, fix classes).
+/// GPS fix class, numbered as in the gps.csv `fix` column (GGA's quality
+/// indicator where it has the class); DeadReckoning to Unverified are the
+/// receivers' own classes, below Single in trust (docs/gps.md, fix classes).
 enum class GpsFix : int {
   None = 0, Single = 1, Differential = 2, RtkFixed = 4, RtkFloat = 5,
   DeadReckoning = 6, Manual = 7, Simulator = 8, TimeOnly = 10, Unverified = 11

@@ -17,7 +17,9 @@ void EpochAssembler::add(const NmeaSentence& s, std::int64_t t_rx_ns, EpochSink&
   const CycleTracker::Begin b = nmea_cycle_.begin(s.has_tod, s.tod_ms, static_cast<int>(s.type));
   if (b.slot == CycleTracker::Slot::Late) {
     ++counters_.late;
-    if (s.has_date) nmea_date(days_from_civil(s.date.year, s.date.month, s.date.day), s.tod_ms, out);
+    if (s.has_date) {
+      nmea_date(days_from_civil(s.date.year, s.date.month, s.date.day), s.tod_ms, out);
+    }
     return;
   }
   if (b.close_previous) close_nmea(nmea_prev_, out);

@@ -37,7 +37,7 @@ struct GpsEpoch {
   std::optional<double> h_m;          // above the WGS84 ellipsoid; never an MSL altitude
   std::optional<double> alt_msl_m;    // above mean sea level (the receiver's geoid)
   std::optional<Eigen::Vector2d> v_ne_mps;  // horizontal velocity, north and east
-  std::optional<double> speed_mps;  // horizontal speed: |v_ne_mps|, or alone when the course is unknown
+  std::optional<double> speed_mps;  // horizontal: |v_ne_mps|, or alone without a course
   std::optional<double> v_d_mps;            // down; NMEA has none
   GpsFix fix = GpsFix::None;
   std::optional<int> num_sv;  // satellites used

@@ -96,7 +96,8 @@ void PacketLexer::move_running(std::size_t by) {
     sums_from_ = sums_to_ = 0;
   }
   if (crc_from_ >= by) {
-    std::memmove(crc_ + crc_from_ - by, crc_ + crc_from_, (crc_to_ - crc_from_ + 1) * sizeof crc_[0]);
+    std::memmove(crc_ + crc_from_ - by, crc_ + crc_from_,
+                 (crc_to_ - crc_from_ + 1) * sizeof crc_[0]);
     crc_from_ -= by;
     crc_to_ -= by;
   } else {
@@ -287,7 +288,8 @@ std::uint16_t PacketLexer::ubx_checksum_of(std::size_t begin, std::size_t end) {
     sum2_[sums_to_ + 1] = static_cast<std::uint8_t>(sum2_[sums_to_] + sum1_[sums_to_ + 1]);
   }
   const auto a = static_cast<std::uint8_t>(sum1_[end] - sum1_[begin]);
-  const auto b = static_cast<std::uint8_t>(sum2_[end] - sum2_[begin] - (end - begin) * sum1_[begin]);
+  const auto b =
+      static_cast<std::uint8_t>(sum2_[end] - sum2_[begin] - (end - begin) * sum1_[begin]);
   return static_cast<std::uint16_t>(a | (b << 8));
 }
 

@@ -1,6 +1,7 @@
 // u-blox UBX navigation messages (u-blox 8 / M8 Receiver Description,
 // UBX-13003221, sections 32.17.14 NAV-PVT, 32.17.30 NAV-SOL, 32.17.15
-// NAV-POSLLH, 32.17.26 NAV-TIMEGPS, 32.17.29 NAV-TIMEUTC; 32.9.1 HNR-PVT). Input: a whole packet as the lexer found it (B5 62 .. ck_b,
+// NAV-POSLLH, 32.17.26 NAV-TIMEGPS, 32.17.29 NAV-TIMEUTC; 32.9.1 HNR-PVT).
+// Input: a whole packet as the lexer found it (B5 62 .. ck_b,
 // checksum verified). Units converted to SI: rad, m, m/s, ns.
 #pragma once
 
