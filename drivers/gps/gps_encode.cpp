@@ -10,6 +10,7 @@
 #include "drivers/byte_order.h"
 #include "drivers/gps/gps_lexer.h"
 #include "drivers/gps/gps_time.h"
+#include "drivers/gps/nmea_fields.h"
 #include "drivers/gps/novatel_parse.h"
 #include "drivers/gps/ubx_parse.h"
 #include "geodesy/wgs84.h"
@@ -18,40 +19,10 @@ namespace navd::drv::gps {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kMpsToKnot = 3600.0 / 1852.0;
 
-// UTC of an epoch as date and centiseconds of the day (NMEA's resolution).
-struct NmeaTime {
-  CivilDate date;
-  std::int64_t tod_cs = 0;
-};
+NmeaTime nmea_time(const GpsEpoch& e) { return nmea_utc(e.gps_ns, e.leap_s); }
 
-NmeaTime nmea_time(const GpsEpoch& e) {
-  const std::int64_t cs = static_cast<std::int64_t>(
-      std::floor(static_cast<double>(gps_ns_to_unix_ns(e.gps_ns, e.leap_s)) / 1e7 + 0.5));
-  return {civil_from_days(cs / 8640000), cs % 8640000};
-}
-
-int put_tod(char* p, std::int64_t cs) {
-  return std::sprintf(p, "%02d%02d%02d.%02d", static_cast<int>(cs / 360000),
-                      static_cast<int>(cs / 6000 % 60), static_cast<int>(cs / 100 % 60),
-                      static_cast<int>(cs % 100));
-}
-
-// (d)ddmm.mmmmmmm,H
-int put_angle(char* p, double rad, int deg_digits, char pos, char neg) {
-  const std::int64_t u = std::llround(std::abs(rad) * kRadToDeg * 60.0 * 1e7);  // 1e-7 arcmin
-  const std::int64_t per_deg = 600000000;
-  return std::sprintf(p, "%0*d%02d.%07d,%c", deg_digits, static_cast<int>(u / per_deg),
-                      static_cast<int>(u % per_deg / 10000000), static_cast<int>(u % 10000000),
-                      rad < 0 ? neg : pos);
-}
-
-int put_position(char* p, const GpsEpoch& e) {
-  int n = put_angle(p, e.lat_rad, 2, 'N', 'S');
-  p[n++] = ',';
-  return n + put_angle(p + n, e.lon_rad, 3, 'E', 'W');
-}
+int put_position(char* p, const GpsEpoch& e) { return put_nmea_lat_lon(p, e.lat_rad, e.lon_rad); }
 
 char mode_char(GpsFix f) {
   switch (f) {
@@ -64,19 +35,10 @@ char mode_char(GpsFix f) {
   return 'N';
 }
 
-struct SpeedCourse {
-  double knots = 0.0, course_deg = 0.0;
-};
-SpeedCourse speed_course(const Eigen::Vector2d& v_ne) {
-  double c = std::atan2(v_ne.y(), v_ne.x()) * kRadToDeg;
-  if (c < 0.0) c += 360.0;
-  return {v_ne.norm() * kMpsToKnot, c};
-}
-
 void gga(const GpsEpoch& e, const NmeaTime& t, const char* talker, std::vector<std::uint8_t>& out) {
   char b[160];
   int n = std::sprintf(b, "%.2sGGA,", talker);
-  n += put_tod(b + n, t.tod_cs);
+  n += put_nmea_tod(b + n, t.tod_cs);
   b[n++] = ',';
   n += put_position(b + n, e);
   const double msl = e.alt_msl_m.value_or(*e.h_m);
@@ -89,7 +51,7 @@ void gga(const GpsEpoch& e, const NmeaTime& t, const char* talker, std::vector<s
 void rmc(const GpsEpoch& e, const NmeaTime& t, const char* talker, std::vector<std::uint8_t>& out) {
   char b[160];
   int n = std::sprintf(b, "%.2sRMC,", talker);
-  n += put_tod(b + n, t.tod_cs);
+  n += put_nmea_tod(b + n, t.tod_cs);
   n += std::sprintf(b + n, ",%c,", e.fix == GpsFix::None ? 'V' : 'A');
   n += put_position(b + n, e);
   b[n++] = ',';
@@ -118,7 +80,7 @@ void gst(const GpsEpoch& e, const NmeaTime& t, const char* talker, std::vector<s
   const Eigen::Vector3d& s = *e.sigma_r_n_m;
   char b[160];
   int n = std::sprintf(b, "%.2sGST,", talker);
-  n += put_tod(b + n, t.tod_cs);
+  n += put_nmea_tod(b + n, t.tod_cs);
   // The error ellipse is written axis-aligned: the sigmas carry no correlation.
   std::sprintf(b + n, ",,%.3f,%.3f,%.1f,%.3f,%.3f,%.3f", std::max(s.x(), s.y()),
                std::min(s.x(), s.y()), s.x() >= s.y() ? 0.0 : 90.0, s.x(), s.y(), s.z());
@@ -128,7 +90,7 @@ void gst(const GpsEpoch& e, const NmeaTime& t, const char* talker, std::vector<s
 void zda(const NmeaTime& t, const char* talker, std::vector<std::uint8_t>& out) {
   char b[80];
   int n = std::sprintf(b, "%.2sZDA,", talker);
-  n += put_tod(b + n, t.tod_cs);
+  n += put_nmea_tod(b + n, t.tod_cs);
   std::sprintf(b + n, ",%02d,%02d,%04d,00,00", t.date.day, t.date.month, t.date.year);
   append_nmea(b, out);
 }
