@@ -13,6 +13,7 @@
 
 #include "config/config_schema.h"
 #include "config/device_checks.h"
+#include "config/output_checks.h"
 #include "filter/rotation.h"
 
 namespace navd {
@@ -50,6 +51,7 @@ struct KnownKeys {
   template <class... A> void optional_vec3(const char* k, A&&...) { add(k); }
   template <class... A> void thermal(const char* k, A&&...) { add(k); }
   template <class... A> void int_list(const char* k, A&&...) { add(k); }
+  template <class... A> void text_list(const char* k, A&&...) { add(k); }
   template <class... A> void seconds_ns(const char* k, A&&...) { add(k); }
 };
 
@@ -148,6 +150,15 @@ class Reader {
 
   void text(const char* key, std::string& out, const char*) {
     if (const toml::node* n = find(key)) out = read_string(*n, key);
+  }
+
+  void text_list(const char* key, std::vector<std::string>& out, const char*) {
+    const toml::node* n = find(key);
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    if (!a) fail(*n, key, "expected an array of strings, got " + type_name(*n));
+    out.clear();
+    for (const toml::node& e : *a) out.push_back(read_string(e, key));
   }
 
   template <class E, std::size_t N>
@@ -326,10 +337,12 @@ NavdConfig parse_config(std::string_view toml_text, const std::string& source_na
   check_known(root, "", known, source_name);
   Reader reader(root, source_name);
   config_detail::visit_schema(reader, config);
-  config_detail::finish_devices(config, source_name, [&root](const std::string& key) {
+  const auto key_line = [&root](const std::string& key) {
     const toml::node_view<const toml::node> n = std::as_const(root).at_path(key);
     return n ? line_of(n.node()->source()) : 0;
-  });
+  };
+  config_detail::finish_devices(config, source_name, key_line);
+  config_detail::finish_outputs(config, source_name, key_line);
   config.source = source_name;
   return config;
 }

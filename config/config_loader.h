@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "config/devices.h"
+#include "config/udp_output.h"
 #include "filter/filter_config.h"
 
 namespace navd {
@@ -17,6 +18,7 @@ namespace navd {
 struct OutputConfig {
   bool covariance = false;  // add position/velocity/attitude covariance to solution.csv
   std::string nis_log;      // per-update normalised innovations file; empty: none
+  UdpOutputConfig udp;      // [output.udp]
 };
 
 struct NavdConfig {

@@ -4,7 +4,7 @@
 //
 // visit_schema(v, config) calls, in file order, v.section(name, comment) and
 // per key one of v.flag / number / integer / text / choice / vec3 / rotation /
-// matrix3 / optional_vec3 / thermal / int_list / seconds_ns with the key, a
+// matrix3 / optional_vec3 / thermal / int_list / text_list / seconds_ns with the key, a
 // reference to the member it sets (const when writing) and, for numbers, the
 // factor from the file's unit to SI; integers and integer lists with their range.
 #pragma once
@@ -12,6 +12,7 @@
 #include <array>
 
 #include "config/device_schema.h"
+#include "config/output_schema.h"
 #include "config/schema_types.h"
 
 namespace navd::config_detail {
@@ -183,6 +184,7 @@ void visit_schema(V& v, Config& c) {
   v.vec3("point_b_m", f.output_point_b_m, "output point in body axes");
   v.flag("covariance", c.output.covariance, "add the covariance to solution.csv");
   v.text("nis_log", c.output.nis_log, "per-update normalised innovations file (empty: none)");
+  visit_outputs(v, c);
 
   visit_devices(v, c);
 }

@@ -85,6 +85,11 @@ class Writer {
     line(key, format(ns_to_s(ns)), c);
   }
   void text(const char* key, const std::string& s, const char* c) { line(key, quote(s), c); }
+  void text_list(const char* key, const std::vector<std::string>& l, const char* c) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < l.size(); ++i) s += (i ? ", " : "") + quote(l[i]);
+    line(key, s + "]", c);
+  }
 
   template <class E, std::size_t N>
   void choice(const char* key, E value, const std::array<Choice<E>, N>& names, const char* c) {

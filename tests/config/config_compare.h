@@ -65,6 +65,7 @@ class ConfigDiff {
     rotation("mag.C_m_b", x.mag.C_m_b, y.mag.C_m_b);
     eq("output.covariance", a.output.covariance, b.output.covariance);
     eq("output.nis_log", a.output.nis_log, b.output.nis_log);
+    compare_udp(a.output.udp, b.output.udp);
     compare_devices(a.devices, b.devices);
   }
 
@@ -74,6 +75,15 @@ class ConfigDiff {
   int fields() const { return fields_; }
 
  private:
+  void compare_udp(const UdpOutputConfig& x, const UdpOutputConfig& y) {
+#define NAVD_EQ(m) eq("output.udp." #m, x.m, y.m)
+    NAVD_EQ(nav.destinations), NAVD_EQ(nav.rate_hz), NAVD_EQ(status.destinations);
+    NAVD_EQ(status.rate_hz), NAVD_EQ(nmea.destinations), NAVD_EQ(nmea.rate_hz);
+    NAVD_EQ(multicast_ttl), NAVD_EQ(multicast_loop), NAVD_EQ(multicast_interface);
+    NAVD_EQ(device), NAVD_EQ(nmea_talker);
+#undef NAVD_EQ
+  }
+
   // The members the [*.device] keys set; the ones derived from other keys
   // (use_data_ready, thermal_in_filter, the magnetometer's line) are not keys.
   void compare_devices(const DevicesConfig& x, const DevicesConfig& y) {

@@ -217,6 +217,15 @@ NavdConfig non_default() {
   f.decimal_year = 2027.125;
   c.output.covariance = true;
   c.output.nis_log = "nis.csv";
+  UdpOutputConfig& u = c.output.udp;
+  u.nav = {{"10.1.2.3:9000", "239.1.2.3:9001"}, 25.0};
+  u.status = {{}, 0.5};
+  u.nmea = {{"192.168.1.255:10110"}, 2.0};
+  u.multicast_ttl = 4;
+  u.multicast_loop = false;
+  u.multicast_interface = "10.1.2.1";
+  u.device = "van-7";
+  u.nmea_talker = "IN";
   set_non_default(c.devices);
   return c;
 }
@@ -382,6 +391,38 @@ lever_arm = true
   EXPECT_EQ(c.output.nis_log, "nis.csv");
   EXPECT_TRUE(c.filter.states.lever_arm);
   EXPECT_EQ(c.source, "out.toml");
+}
+
+TEST(ConfigLoader, UdpOutputSectionsSetDestinationsRatesAndSocketOptions) {
+  const NavdConfig c = parse_config(R"(
+[output.udp]
+multicast_ttl = 8
+multicast_loop = false
+multicast_interface = "127.0.0.1"
+nmea_talker = "IN"
+[output.udp.nav]
+destinations = ["127.0.0.1:9000", "239.255.0.1:9001"]
+rate_hz = 50
+[output.udp.status]
+destinations = []
+[output.udp.nmea]
+rate_hz = 5
+)", "udp.toml");
+  const UdpOutputConfig& u = c.output.udp;
+  EXPECT_EQ(u.multicast_ttl, 8);
+  EXPECT_FALSE(u.multicast_loop);
+  EXPECT_EQ(u.multicast_interface, "127.0.0.1");
+  EXPECT_EQ(u.nmea_talker, "IN");
+  EXPECT_EQ(u.device, "navd");
+  EXPECT_THAT(u.nav.destinations, ElementsAreArray({"127.0.0.1:9000", "239.255.0.1:9001"}));
+  EXPECT_EQ(u.nav.rate_hz, 50.0);
+  EXPECT_THAT(u.status.destinations, IsEmpty());
+  EXPECT_EQ(u.status.rate_hz, 1.0);
+  EXPECT_THAT(u.nmea.destinations, ElementsAreArray({"127.0.0.1:10110"}));
+  EXPECT_EQ(u.nmea.rate_hz, 5.0);
+  const UdpEndpoint e = parse_udp_endpoint(u.nav.destinations[1]);
+  EXPECT_EQ(e.host, "239.255.0.1");
+  EXPECT_EQ(e.port, 9001);
 }
 
 }  // namespace
