@@ -55,6 +55,7 @@ if(NAVD_ALL)
   find_package(tomlplusplus REQUIRED)
   find_package(CLI11 REQUIRED)
   find_package(ZLIB REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)  # navtool mon reads navd's JSON datagrams
   add_subdirectory(drivers)
   add_subdirectory(config)
   add_subdirectory(io)

@@ -6,16 +6,6 @@
 #include "io/nav_table.h"
 
 namespace navd::runtime {
-namespace {
-
-template <typename F>
-void for_each_sensor_block(const StateLayout& L, F&& f) {
-  for (int b = static_cast<int>(Block::AccelBias); b < kBlockCount; ++b)
-    if (L.has(static_cast<Block>(b))) f(static_cast<Block>(b));
-}
-
-}  // namespace
-
 std::vector<std::string> parameter_columns(const StateLayout& L) {
   std::vector<std::string> c;
   for_each_sensor_block(L, [&](Block b) {

@@ -14,6 +14,14 @@
 
 namespace navd::runtime {
 
+/// Calls f(block) for each active sensor block of L (all but position,
+/// velocity and attitude), in packing order: solution.csv's column order.
+template <typename F>
+void for_each_sensor_block(const StateLayout& L, F&& f) {
+  for (int b = static_cast<int>(Block::AccelBias); b < kBlockCount; ++b)
+    if (L.has(static_cast<Block>(b))) f(static_cast<Block>(b));
+}
+
 /// Column names of the estimated sensor parameters of a layout (sensor
 /// states only), named as in truth_sensors.csv.
 std::vector<std::string> parameter_columns(const StateLayout& L);
