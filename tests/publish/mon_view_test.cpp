@@ -63,12 +63,17 @@ TEST(MonView, ScreenShowsModePositionAttitudeSigmasSensorsAndQueues) {
     EXPECT_LE(e - b, 120u);
 }
 
-TEST(MonView, NarrowTerminalLinesAreCut) {
+TEST(MonView, NarrowTerminalLinesAreCutAndCounterListsWrapped) {
   MonView v;
   const std::string st = status_datagram();
   v.take(st.data(), st.size());
-  std::istringstream in(v.screen(40));
+  const std::string s = v.screen(40);
+  std::istringstream in(s);
   for (std::string l; std::getline(in, l);) EXPECT_LE(l.size(), 40u) << l;
+  // Every measurement type's count is shown, on continuation lines.
+  for (const char* t : {"gps_pos 120", "gps_vel 0", "temperature 0", "zupt 0"})
+    EXPECT_THAT(s, HasSubstr(t));
+  EXPECT_THAT(s, HasSubstr("numerical 0"));
 }
 
 TEST(MonView, UnknownValuesShowAsDashes) {

@@ -3,13 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 namespace navd::mon {
 namespace {
 
 using nlohmann::json;
 
-// A member as text: numbers with `decimals`, strings and booleans as they
+// A member as text: numbers with `decimals` digits after the point (negative:
+// that many significant digits, for values of any scale), strings and booleans as they
 // are, "-" where the member is missing or null (unknown).
 std::string field(const json& o, const char* key, int decimals = 3) {
   if (!o.is_object()) return "-";
@@ -20,7 +22,8 @@ std::string field(const json& o, const char* key, int decimals = 3) {
   if (it->is_number_integer()) return std::to_string(it->get<long long>());
   if (it->is_number()) {
     char b[64];
-    std::snprintf(b, sizeof b, "%.*f", decimals, it->get<double>());
+    if (decimals >= 0) std::snprintf(b, sizeof b, "%.*f", decimals, it->get<double>());
+    else std::snprintf(b, sizeof b, "%.*g", -decimals, it->get<double>());
     return b;
   }
   return it->dump();
@@ -38,6 +41,19 @@ class Lines {
  public:
   explicit Lines(int width) : width_(static_cast<std::size_t>(width)) {}
   void add(const std::string& l) { out_ += (l.size() > width_ ? l.substr(0, width_) : l) + "\n"; }
+  // "title item item ...", continued on lines indented under the first item
+  // rather than cut at the width.
+  void add_wrapped(const std::string& title, const std::vector<std::string>& items) {
+    std::string l = title;
+    for (const std::string& it : items) {
+      if (l.size() > title.size() && l.size() + 1 + it.size() > width_) {
+        add(l);
+        l = std::string(title.size(), ' ');
+      }
+      l += " " + it;
+    }
+    add(l);
+  }
   std::string str() const { return out_; }
 
  private:
@@ -68,36 +84,37 @@ void nav_lines(Lines& L, const json& n) {
         field(n, "sigma_heading_deg") + " deg");
 }
 
-// "title k1 n1 k2 n2 ...": one of the filter's per-measurement-type tables.
-std::string per_type(std::string title, const json& filter, const char* key) {
+// "k1 n1", "k2 n2", ...: one of the filter's per-measurement-type tables.
+std::vector<std::string> per_type(const json& filter, const char* key) {
+  std::vector<std::string> items;
   const json counts = filter.value(key, json::object());
-  for (const auto& [k, v] : counts.items()) title += " " + k + " " + v.dump();
-  return title;
+  for (const auto& [k, v] : counts.items()) items.push_back(k + " " + v.dump());
+  return items;
 }
 
 void status_lines(Lines& L, const json& s) {
-  L.add("Sensors   name        rate_hz    age_s  errors  stale  reconnects  temp_C");
+  L.add("Sensors   name          rate_hz    age_s  errors  stale  reconnects  temp_C");
   for (const json& e : s.value("sensors", json::array()))
-    L.add("          " + left(field(e, "name"), 10) + pad(field(e, "rate_hz", 1), 9) +
+    L.add("          " + left(field(e, "name"), 12) + pad(field(e, "rate_hz", 1), 9) +
           pad(field(e, "age_s"), 9) + pad(field(e, "decode_errors"), 8) + pad(field(e, "stale"), 7) +
           pad(field(e, "reconnects"), 12) + pad(field(e, "temperature_C", 1), 8));
-  L.add("Queues    name        capacity  high_water  drops");
+  L.add("Queues    name          capacity  high_water  drops");
   for (const json& q : s.value("queues", json::array()))
-    L.add("          " + left(field(q, "name"), 10) + pad(field(q, "capacity"), 10) +
+    L.add("          " + left(field(q, "name"), 12) + pad(field(q, "capacity"), 10) +
           pad(field(q, "high_water"), 12) + pad(field(q, "drops"), 7));
   const json f = s.value("filter", json::object());
-  L.add(per_type("Fused    ", f, "fused"));
-  L.add(per_type("Rejected ", f, "rejected"));
-  L.add("Faults    imu gaps " + field(f, "imu_gaps") + " rejected " + field(f, "imu_rejected") +
-        "  gps invalid " + field(f, "gps_invalid") + " late " + field(f, "gps_late") + " dropped " +
-        field(f, "gps_dropped") + " resets " + field(f, "gps_resets") + "  mag late " +
-        field(f, "mag_late") + " dropped " + field(f, "mag_dropped") + "  numerical " +
-        field(f, "numerical_faults"));
+  L.add_wrapped("Fused    ", per_type(f, "fused"));
+  L.add_wrapped("Rejected ", per_type(f, "rejected"));
+  L.add_wrapped("Faults   ", {"imu gaps " + field(f, "imu_gaps") + " rejected " + field(f, "imu_rejected"),
+                              "gps invalid " + field(f, "gps_invalid") + " late " + field(f, "gps_late") +
+                                  " dropped " + field(f, "gps_dropped") + " resets " + field(f, "gps_resets"),
+                              "mag late " + field(f, "mag_late") + " dropped " + field(f, "mag_dropped"),
+                              "numerical " + field(f, "numerical_faults")});
   L.add("Filter    updates " + field(f, "updates") + "  iterations " + field(f, "iterations"));
-  std::string errors = "Errors   ";
+  std::vector<std::string> errors;
   for (const json& e : s.value("sensor_errors", json::array()))
-    errors += " " + field(e, "name") + " " + field(e, "value", 6) + "+-" + field(e, "sigma", 6);
-  L.add(errors);
+    errors.push_back(field(e, "name") + " " + field(e, "value", -4) + "+-" + field(e, "sigma", -2));
+  L.add_wrapped("Errors   ", errors);
   const json r = s.value("recorder", json::object());
   L.add("Recorder  " + std::string(r.value("enabled", false) ? "on " : "off ") + field(r, "file") +
         "  bytes " + field(r, "bytes") + "  dropped " + field(r, "records_dropped") +
