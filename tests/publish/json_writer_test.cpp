@@ -44,6 +44,20 @@ TEST(JsonWriter, OverflowAndUnbalancedNestingAreNotOk) {
   EXPECT_FALSE(extra.ok());
 }
 
+TEST(JsonWriter, NestingDeeperThanItsLimitIsNotOk) {
+  char buf[256];
+  JsonWriter w(buf, sizeof buf);
+  for (int i = 0; i < JsonWriter::kMaxDepth; ++i) w.begin_array(nullptr);
+  for (int i = 0; i < JsonWriter::kMaxDepth; ++i) w.end_array();
+  EXPECT_TRUE(w.ok()) << buf;
+  JsonWriter deep(buf, sizeof buf);
+  // One level too many: the writer cannot track it, so even the closes that
+  // balance what it tracked leave it not ok.
+  for (int i = 0; i <= JsonWriter::kMaxDepth; ++i) deep.begin_array(nullptr);
+  for (int i = 0; i < JsonWriter::kMaxDepth; ++i) deep.end_array();
+  EXPECT_FALSE(deep.ok()) << buf;
+}
+
 TEST(JsonWriter, ControlCharactersAreEscaped) {
   char buf[64];
   JsonWriter w(buf, sizeof buf);
