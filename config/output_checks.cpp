@@ -2,7 +2,6 @@
 
 #include <arpa/inet.h>
 
-#include <cctype>
 #include <stdexcept>
 
 namespace navd::config_detail {
@@ -29,8 +28,7 @@ void finish_outputs(const NavdConfig& c, const std::string& file,
   check_stream(u.status, "output.udp.status", file, line_of);
   check_stream(u.nmea, "output.udp.nmea", file, line_of);
   const std::string& t = u.nmea_talker;
-  if (t.size() != 2 || !std::isupper(static_cast<unsigned char>(t[0])) ||
-      !std::isupper(static_cast<unsigned char>(t[1])))
+  if (!is_nmea_talker(t))
     throw ConfigError(file, line_of("output.udp.nmea_talker"), "output.udp.nmea_talker",
                       "\"" + t + "\" is not two upper-case letters");
   in_addr a{};

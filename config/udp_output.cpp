@@ -2,9 +2,15 @@
 
 #include <arpa/inet.h>
 
+#include <cctype>
 #include <stdexcept>
 
 namespace navd {
+
+bool is_nmea_talker(const std::string& t) {
+  return t.size() == 2 && std::isupper(static_cast<unsigned char>(t[0])) &&
+         std::isupper(static_cast<unsigned char>(t[1]));
+}
 
 UdpEndpoint parse_udp_endpoint(const std::string& text, bool allow_any_port) {
   const std::size_t colon = text.rfind(':');

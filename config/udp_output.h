@@ -19,6 +19,9 @@ struct UdpEndpoint {
 /// listener that takes any free port); throws std::invalid_argument saying why.
 UdpEndpoint parse_udp_endpoint(const std::string& text, bool allow_any_port = false);
 
+/// Whether `talker` is an NMEA talker id: two upper-case letters (GN, GP, IN, ...).
+bool is_nmea_talker(const std::string& talker);
+
 struct UdpStreamConfig {
   std::vector<std::string> destinations;  // "a.b.c.d:port"; empty: the stream is off
   double rate_hz = 1.0;

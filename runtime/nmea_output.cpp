@@ -1,10 +1,12 @@
 #include "runtime/nmea_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
+#include <string>
 
+#include "config/udp_output.h"
 #include "core/units.h"
 #include "drivers/gps/nmea_fields.h"
 
@@ -111,8 +113,7 @@ void gst(Sentences& out, const Solution& s, const GpsTime& t, const NmeaTime& ut
 }  // namespace
 
 void set_talker(NmeaOutputConfig& c, const char* talker) {
-  if (std::strlen(talker) != 2 || !std::isupper(static_cast<unsigned char>(talker[0])) ||
-      !std::isupper(static_cast<unsigned char>(talker[1])))
+  if (!is_nmea_talker(talker))
     throw std::invalid_argument(std::string("NMEA talker must be two upper-case letters, got \"") +
                                 talker + "\"");
   c.talker[0] = talker[0];
