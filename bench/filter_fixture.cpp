@@ -1,14 +1,13 @@
-#include "core/units.h"
 #include "bench/filter_fixture.h"
 
 #include <stdexcept>
 
+#include "core/units.h"
 #include "filter/earth.h"
 #include "filter/rotation.h"
 
 namespace navd::bench {
 namespace {
-
 
 // Initial one-sigma of each block (one value for all its elements).
 double initial_sigma(const FilterConfig& c, Block b) {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "config/config_loader.h"
+#include "daemon/live.h"
 #include "daemon/options.h"
 #include "daemon/replay.h"
 #include "runtime/magnetic_setup.h"
@@ -52,8 +53,7 @@ int main(int argc, char** argv) {
   try {
     if (!opt.check_config.empty()) return navd::daemon::check_config(opt.check_config);
     if (!opt.replay.empty()) return navd::daemon::replay(opt);
-    std::cerr << "navd: live mode is not built yet\n";
-    return 2;
+    return navd::daemon::run_live(navd::load_config(opt.config), opt.config);
   } catch (const std::exception& e) {
     std::cerr << "navd: " << e.what() << "\n";
     return 1;

@@ -1,6 +1,6 @@
-#include "core/units.h"
 #include "filter/alignment.h"
 
+#include "core/units.h"
 #include "filter/earth.h"
 #include "filter/fuse_mag.h"
 #include "filter/magnetic_field.h"

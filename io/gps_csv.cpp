@@ -1,10 +1,10 @@
-#include "core/units.h"
 #include "io/gps_csv.h"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "core/units.h"
 #include "io/csv_header.h"
 #include "io/sample_rows.h"
 

@@ -1,9 +1,10 @@
-#include "core/units.h"
 #include "io/nav_table.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "core/units.h"
 
 namespace navd::io {
 namespace {

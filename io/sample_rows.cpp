@@ -1,7 +1,8 @@
-#include "core/units.h"
 #include "io/sample_rows.h"
 
 #include <cmath>
+
+#include "core/units.h"
 
 namespace navd::io::detail {
 namespace {

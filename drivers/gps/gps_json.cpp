@@ -5,12 +5,12 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/units.h"
 #include "drivers/gps/gps_time.h"
 
 namespace navd::drv::gps {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
 constexpr double kMaxScaled = 9e15;  // exact integers in a double
 

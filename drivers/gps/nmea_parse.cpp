@@ -1,10 +1,10 @@
-#include "core/units.h"
 #include "drivers/gps/nmea_parse.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstring>
 
+#include "core/units.h"
 #include "drivers/gps/gps_epoch.h"
 
 namespace navd::drv::gps {

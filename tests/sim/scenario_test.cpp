@@ -13,7 +13,6 @@
 namespace navd::sim {
 namespace {
 
-
 std::string error_of(const std::string& text) {
   try {
     parse_scenario(text, "user.toml");

@@ -15,7 +15,6 @@
 namespace navd::sim {
 namespace {
 
-
 Eigen::Vector3d local_rpy(const TruthState& s) {
   const Geodetic g = earth::ecef_to_geodetic(s.r_e_m);
   return C_b_n_to_euler(earth::C_n_e(g.lat_rad, g.lon_rad).transpose() * s.C_b_e);

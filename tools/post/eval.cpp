@@ -1,4 +1,3 @@
-#include "core/units.h"
 #include "tools/post/eval.h"
 
 #include <cmath>
@@ -7,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/units.h"
 #include "filter/earth.h"
 #include "filter/rotation.h"
 

@@ -1,4 +1,3 @@
-#include "core/units.h"
 #include "tools/sim/scenario.h"
 
 #include <toml++/toml.h>
@@ -11,12 +10,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/units.h"
 #include "filter/rotation.h"
 #include "tools/sim/builtin_scenarios.h"
 
 namespace navd::sim {
 namespace {
-
 
 // Reads the keys of one table, remembering which were used, so that every
 // key left over (a typo, a key of another section) is reported as unknown.

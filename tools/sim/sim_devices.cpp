@@ -1,7 +1,8 @@
-#include "core/units.h"
 #include "tools/sim/sim_devices.h"
 
 #include <cmath>
+
+#include "core/units.h"
 
 namespace navd::sim {
 namespace {

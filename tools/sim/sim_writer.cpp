@@ -1,10 +1,10 @@
-#include "core/units.h"
 #include "tools/sim/sim_writer.h"
 
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
+#include "core/units.h"
 #include "drivers/imu/calibration_file.h"
 #include "filter/earth.h"
 #include "filter/rotation.h"
@@ -19,7 +19,6 @@
 
 namespace navd::sim {
 namespace {
-
 
 void write_sensor_truth(const std::string& path, const std::vector<SensorTruth>& truth,
                         const std::string& comment) {

@@ -1,10 +1,10 @@
-#include "core/units.h"
 #include "tools/sim/simulator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "core/units.h"
 #include "filter/earth.h"
 #include "runtime/magnetic_setup.h"
 #include "filter/rotation.h"
@@ -16,7 +16,6 @@
 
 namespace navd::sim {
 namespace {
-
 
 // A configured level, or the filter's default where the scenario has none
 // (a zero noise level would make the filter's covariance singular).

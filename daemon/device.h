@@ -1,0 +1,37 @@
+// One sensor as its driver thread drives it: a transport and its decoder
+// (joined by drivers/decoding_sink.h), opened once and then stepped. A step
+// reads or polls once, bounded by about 100 ms, so that the thread sees a stop
+// request promptly; lost devices are reopened by the transports themselves,
+// on their backoff, inside step().
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "config/config_loader.h"
+#include "drivers/decoder.h"
+#include "drivers/imu/adc_imu_decoder.h"
+
+namespace navd::daemon {
+
+class Device {
+ public:
+  virtual ~Device() = default;
+  /// "gps: serial /dev/ttyUSB0" and the like.
+  virtual std::string name() const = 0;
+  /// Throws std::runtime_error naming the device when it cannot open.
+  virtual void open() = 0;
+  virtual void step() = 0;
+  /// The transport's health: reopens so far, and whether the stream is stale.
+  virtual std::uint64_t reconnects() const = 0;
+  virtual bool stale(std::int64_t now_ns) const = 0;
+};
+
+/// The live device of each configured link (kind None: none), decoding into
+/// `out`. The decoders belong to the caller and must outlive the devices.
+std::unique_ptr<Device> make_imu_device(const NavdConfig& c, drv::AdcImuDecoder& decoder, drv::SampleSink& out);
+std::unique_ptr<Device> make_gps_device(const NavdConfig& c, drv::SampleSink& out);
+std::unique_ptr<Device> make_mag_device(const NavdConfig& c, drv::Decoder& decoder, drv::SampleSink& out);
+
+}  // namespace navd::daemon
