@@ -13,6 +13,7 @@
 
 #include "config/config_schema.h"
 #include "config/device_checks.h"
+#include "filter/config_check.h"
 #include "filter/rotation.h"
 
 namespace navd {
@@ -78,6 +79,17 @@ std::string suggestion(const std::string& key, const std::vector<std::string>& c
   return best ? "; did you mean '" + *best + "'?" : "";
 }
 
+// Keys that no longer do anything but that files written before may carry
+// (configs, navlog headers): accepted and ignored, so that old recordings
+// still replay. docs/config.md lists them.
+constexpr const char* kRetiredKeys[] = {
+    "imu.data",  // rates or increments: the samples say which (imu.csv's header, the decoder)
+};
+
+bool retired(const std::string& key) {
+  return std::find(std::begin(kRetiredKeys), std::end(kRetiredKeys), key) != std::end(kRetiredKeys);
+}
+
 // Rejects what the schema does not know, so that a typo cannot silently
 // leave a default in place.
 void check_known(const toml::table& table, const std::string& path, const KnownKeys& known,
@@ -94,7 +106,7 @@ void check_known(const toml::table& table, const std::string& path, const KnownK
       check_known(*node.as_table(), key, known, file);
     } else if (node.is_table()) {
       throw ConfigError(file, line, key, "unknown section" + suggestion(key, known.sections));
-    } else if (!has(known.keys, key)) {
+    } else if (!has(known.keys, key) && !retired(key)) {
       throw ConfigError(file, line, key, "unknown key" + suggestion(key, known.keys));
     }
   }
@@ -326,10 +338,20 @@ NavdConfig parse_config(std::string_view toml_text, const std::string& source_na
   check_known(root, "", known, source_name);
   Reader reader(root, source_name);
   config_detail::visit_schema(reader, config);
-  config_detail::finish_devices(config, source_name, [&root](const std::string& key) {
+  const auto line_of_key = [&root](const std::string& key) {
     const toml::node_view<const toml::node> n = std::as_const(root).at_path(key);
     return n ? line_of(n.node()->source()) : 0;
-  });
+  };
+  config_detail::finish_devices(config, source_name, line_of_key);
+  // The filter's own requirements, at the key's line (or its section's, for
+  // a default that another key made invalid).
+  const std::vector<ConfigProblem> problems = validate(config.filter);
+  if (!problems.empty()) {
+    const std::string& key = problems.front().key;
+    const int line = line_of_key(key);
+    throw ConfigError(source_name, line ? line : line_of_key(key.substr(0, key.rfind('.'))), key,
+                      problems.front().reason);
+  }
   config.source = source_name;
   return config;
 }

@@ -16,8 +16,6 @@
 
 namespace navd::config_detail {
 
-constexpr std::array<Choice<ImuData>, 2> kImuData{{{"rate", ImuData::Rate},
-                                                   {"increment", ImuData::Increment}}};
 constexpr std::array<Choice<BiasProcess>, 2> kBiasProcess{
     {{"random_walk", BiasProcess::RandomWalk}, {"gauss_markov", BiasProcess::GaussMarkov}}};
 constexpr std::array<Choice<MagMode>, 3> kMagMode{
@@ -44,7 +42,8 @@ void visit_schema(V& v, Config& c) {
   auto& imu = c.filter.imu;
   v.section("imu", "inertial sensor");
   v.number("rate_hz", imu.rate_hz, kSI, Range::Positive, "nominal sample rate");
-  v.choice("data", imu.data, kImuData, "rate (rad/s, m/s^2) or increment (rad, m/s per sample)");
+  v.number("max_gap_s", imu.max_gap_s, kSI, Range::Positive,
+           "a longer interval between samples is coasted over, not integrated");
   v.rotation("body_to_vehicle_rpy_deg", imu.C_b_v, "IMU body axes to vehicle axes");
   v.number("gyro_arw_deg_per_sqrt_h", imu.gyro_arw_rad_per_sqrts, kDegPerSqrtH,
            Range::NonNegative, "angle random walk");
@@ -142,6 +141,10 @@ void visit_schema(V& v, Config& c) {
   v.number("nhc_rate_hz", con.nhc_rate_hz, kSI, Range::Positive, "NHC update rate");
   v.number("nhc_min_speed_mps", con.nhc_min_speed_mps, kSI, Range::NonNegative,
            "apply the NHC only above this speed");
+  v.number("nhc_gate_probability", con.nhc_gate_probability, kSI, Range::Probability,
+           "chi-square gate of the NHC");
+  v.number("zupt_gate_probability", con.zupt_gate_probability, kSI, Range::Probability,
+           "chi-square gate of ZUPT and ZARU");
   v.number("static_window_s", con.static_window_s, kSI, Range::Positive, "static detection window");
   v.number("static_accel_std_mps2", con.static_accel_std_mps2, kSI, Range::Positive,
            "static when the window's accelerometer std is below");

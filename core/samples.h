@@ -10,6 +10,14 @@
 
 namespace navd {
 
+/// What a driver knows about a sample beyond its values (drivers/sample.h
+/// SampleMeta::flags, copied here by the runtime). What the filter does with
+/// them: docs/filter.md, "Flagged samples".
+struct SampleFlags {
+  bool saturated = false;  // a channel read at its converter's rail: the value is clipped
+  bool stale = false;      // the stream lost data just before this sample
+};
+
 /// One IMU sample in the body (accelerometer triad) frame, forward-right-down.
 /// As rates: w_ib_b_radps and f_b_mps2 are the instantaneous outputs at t_ns.
 /// As increments: dtheta_b_rad and dv_b_mps integrate over (t_prev, t_ns].
@@ -21,6 +29,7 @@ struct ImuSample {
   bool increments = false;
   bool has_temperature = false;
   Eigen::Vector3d temp_a_C = Eigen::Vector3d::Zero();  // accelerometer temperature sensors
+  SampleFlags flags;
 };
 
 /// GPS fix quality, numbered as in the gps.csv `fix` column.
@@ -39,12 +48,14 @@ struct GpsSample {
   // is then 0 and unknown, and only the horizontal velocity is fused.
   bool has_vertical_velocity = true;
   GpsFix fix = GpsFix::Single;
+  SampleFlags flags;
 };
 
 /// A three-axis magnetometer reading in the magnetometer's own axes (nT).
 struct MagSample {
   std::int64_t t_ns = 0;
   Eigen::Vector3d B_m_nT = Eigen::Vector3d::Zero();
+  SampleFlags flags;
 };
 
 }  // namespace navd

@@ -1,11 +1,25 @@
 #include "filter/alignment.h"
 
+#include "core/units.h"
+
 #include "filter/earth.h"
 #include "filter/fuse_mag.h"
 #include "filter/magnetic_field.h"
 #include "filter/rotation.h"
 
 namespace navd {
+namespace {
+
+// Consecutive fixes further apart than this do not give a track velocity: a
+// 1 Hz receiver with one fix lost is the slowest that still does.
+constexpr std::int64_t kTrackFromFixesMax_ns = 1'500'000'000;
+// A fix older than this is too old to align on (one period of a 1 Hz receiver).
+constexpr std::int64_t kFreshFix_ns = 1'000'000'000;
+// In motion, roll is not observable from the velocity and pitch only from its
+// vertical part: the initial tilt sigma is at least this.
+constexpr double kInMotionTiltSigma_rad = 2.0 * kDegToRad;
+
+}  // namespace
 
 Aligner::Aligner(const FilterConfig& cfg, const StateLayout& L, const MagneticReference* mag_ref)
     : cfg_(cfg), L_(L), mag_ref_(mag_ref) {}
@@ -38,7 +52,7 @@ void Aligner::add_mag(const Eigen::Vector3d& B_b_nT) {
 void Aligner::add_gps(const GpsSample& g) {
   // A receiver without velocity (e.g. a GNSS position file) still shows the
   // vehicle's track through consecutive fixes.
-  const bool derive = !g.has_velocity && have_gps_ && g.t_ns > gps_.t_ns && g.t_ns - gps_.t_ns <= 1'500'000'000;
+  const bool derive = !g.has_velocity && have_gps_ && g.t_ns > gps_.t_ns && g.t_ns - gps_.t_ns <= kTrackFromFixesMax_ns;
   const GpsSample prev = gps_;
   gps_ = g;
   have_gps_ = true;
@@ -75,15 +89,14 @@ void Aligner::initial_covariance(const Eigen::Matrix3d& C_n_e, double rp_sigma, 
 
 bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
   const AlignConfig& a = cfg_.align;
-  const bool gps_fresh = have_gps_ && t_ns - gps_.t_ns <= 1'000'000'000;
+  const bool gps_fresh = have_gps_ && t_ns - gps_.t_ns <= kFreshFix_ns;
   if (!gps_fresh) {
     if (!a.has_initial_position) return false;
     // No fix: a static start at the configured position, as if from a fix.
-    constexpr double kDeg = M_PI / 180.0;
     gps_ = GpsSample{};
     gps_.t_ns = t_ns;
-    gps_.lat_rad = a.initial_position_deg_deg_m.x() * kDeg;
-    gps_.lon_rad = a.initial_position_deg_deg_m.y() * kDeg;
+    gps_.lat_rad = a.initial_position_deg_deg_m.x() * kDegToRad;
+    gps_.lon_rad = a.initial_position_deg_deg_m.y() * kDegToRad;
     gps_.h_m = a.initial_position_deg_deg_m.z();
     gps_.has_velocity = false;
   }
@@ -115,7 +128,7 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
     const double pitch = std::atan2(-gps_.v_n_mps.z(), speed);
     C_b_n = euler_to_C_b_n(0.0, pitch, yaw) * cfg_.imu.C_b_v;
     v_n = gps_.v_n_mps;
-    rp_sigma = std::max(rp_sigma, 2.0 * M_PI / 180.0);
+    rp_sigma = std::max(rp_sigma, kInMotionTiltSigma_rad);
   } else {
     return false;
   }

@@ -13,7 +13,6 @@ namespace navd {
 enum class BiasProcess { RandomWalk, GaussMarkov };
 enum class MagMode { Off, Vector, Heading };
 enum class AlignMode { Static, InMotion, Auto };
-enum class ImuData { Rate, Increment };
 
 /// Optional error-state blocks. Position, velocity and attitude are always on.
 struct StateSelection {
@@ -31,7 +30,9 @@ struct StateSelection {
 
 struct ImuConfig {
   double rate_hz = 200.0;
-  ImuData data = ImuData::Rate;
+  // Longer intervals between samples are not integrated: the delayed filter
+  // coasts over them (docs/filter.md, "IMU gaps").
+  double max_gap_s = 0.1;
   Eigen::Matrix3d C_b_v = Eigen::Matrix3d::Identity();  // body (IMU) to vehicle
   double accel_vrw_mps_per_sqrts = 0.05 / 60.0;         // velocity random walk
   double gyro_arw_rad_per_sqrts = 0.1 * M_PI / 180.0 / 60.0;
@@ -91,6 +92,8 @@ struct ConstraintConfig {
   double nhc_sigma_mps = 0.05;
   double nhc_rate_hz = 10.0;
   double nhc_min_speed_mps = 1.0;  // constraint applied only while moving
+  double nhc_gate_probability = 0.9999;  // chi-square gates of the pseudo-measurements
+  double zupt_gate_probability = 0.9999;  // ZUPT and ZARU
   // Static detection over a window of IMU samples.
   double static_window_s = 0.5;
   double static_accel_std_mps2 = 0.05;

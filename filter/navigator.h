@@ -1,12 +1,14 @@
 // The navigation filter as its users drive it: samples in, solutions out.
 //
-// Fusion runs on a delayed horizon (as PX4 EKF2 does): IMU samples wait in a
-// buffer of delay_horizon_s and the error-state filter processes each one
-// when it is that old, so GPS and magnetometer samples, which arrive late,
-// are fused at their own time of validity. An output predictor carries the
-// delayed estimate to the newest IMU sample through the buffered samples, with
+// Fusion runs on a delayed horizon (as PX4 EKF2 does): IMU samples wait in
+// the delay line (filter/delay_line.h) for delay_horizon_s and the
+// error-state filter processes each one when it is that old, so GPS and
+// magnetometer samples, which arrive late, are fused at their own time of
+// validity. The output predictor (filter/output_predictor.h) carries the
+// delayed estimate to the newest IMU sample through the waiting samples, with
 // the same mechanization, so between corrections it is exactly the state the
-// filter will reach.
+// filter will reach; the jumps corrections cause are published with the
+// solution (Solution::jump).
 //
 // Time comes only from sample timestamps: a run is a deterministic function
 // of its inputs. Nothing here allocates after construction, throws, or
@@ -16,12 +18,11 @@
 #include <memory>
 
 #include "filter/alignment.h"
-#include "filter/fuse_constraints.h"
-#include "filter/fuse_gps.h"
-#include "filter/fuse_mag.h"
+#include "filter/delay_line.h"
+#include "filter/epoch_collector.h"
 #include "filter/iekf.h"
+#include "filter/output_predictor.h"
 #include "filter/propagation.h"
-#include "filter/ring_buffer.h"
 #include "filter/solution.h"
 #include "filter/static_detector.h"
 
@@ -38,6 +39,10 @@ class LinearizationObserver {
   /// H of the accepted measurements of one epoch, evaluated at the posterior.
   virtual void on_measurement(std::int64_t t_ns, const JacobianMatrix& H, const MeasMatrix& R) = 0;
 };
+
+/// Update records kept for drain_updates(): a caller that drains after each
+/// IMU sample never loses one (an epoch has at most kMaxModelsPerEpoch).
+constexpr std::size_t kMaxUpdateRecords = 1024;
 
 class Navigator {
  public:
@@ -63,7 +68,7 @@ class Navigator {
   bool solution(Solution& out) const;
   /// The time solution() would give (the newest accepted IMU sample's), so
   /// that a caller can tell whether a solution is due without computing it.
-  std::int64_t output_t_ns() const { return out_.t_ns; }
+  std::int64_t output_t_ns() const { return out_.state().t_ns; }
   const NavCounters& counters() const { return counters_; }
   const StateLayout& layout() const { return L_; }
   /// The delayed-horizon estimate and its covariance.
@@ -80,42 +85,20 @@ class Navigator {
   void linearize_next(const ImuSample& s);
   void add_static(const ImuSample& s);
   void fuse_epoch(const ImuSample& s);
-  int collect_gps(const ImuSample& s, const MeasurementModel** models, double* gates);
-  int collect_mag(const ImuSample& s, const MeasurementModel** models, double* gates);
-  int collect_constraints(const ImuSample& s, const MeasurementModel** models, double* gates);
   void reset_to_gps(const GpsSample& g);
   void record(std::int64_t t_ns, const UpdateStats& st);
   bool healthy() const;
-  ImuIncrement increment(const FilterState& x, const ImuSample& prev, const ImuSample& cur) const;
-  void repropagate_output();
-  Eigen::Vector3d calibrated_mag_b(const MagSample& m) const;
-  const Eigen::Vector3d& reference_field_e(const Eigen::Vector3d& r_e_m, Eigen::Vector3d& B_ref_n);
 
   FilterConfig cfg_;
   StateLayout L_;
-  const MagneticReference* mag_ref_;
   ImuCorrector imu_;
   CovariancePropagator prop_;
   IteratedUpdate iekf_;
   StaticDetector static_;
   Aligner aligner_;
-  std::int64_t horizon_ns_;
   std::int64_t half_period_ns_;
-  Eigen::Matrix3d mag_cal_;  // C_m_b * soft_iron^-1
-
-  GpsPositionModel gps_pos_;
-  GpsVelocityModel gps_vel_;
-  MagVectorModel mag_vec_;
-  MagHeadingModel mag_head_;
-  ZuptModel zupt_;
-  ZaruModel zaru_;
-  NhcModel nhc_;
-  TemperatureModel temp_;
-  double gate_gps_pos_, gate_gps_vel_, gate_gps_vel_h_, gate_mag_vec_, gate_mag_head_, gate_nhc_, gate_zupt_;
-
-  RingBuffer<ImuSample> imu_buf_;  // not yet processed by the delayed filter
-  RingBuffer<GpsSample> gps_buf_;
-  RingBuffer<MagSample> mag_buf_;
+  EpochCollector collector_;
+  DelayLine delay_;  // samples the delayed filter has not reached yet
   RingBuffer<UpdateRecord> records_;
 
   bool aligned_ = false;
@@ -123,11 +106,8 @@ class Navigator {
   FilterState x_;
   StateMatrix P_;
 
-  earth::GravityCache gravity_;      // along the delayed filter's track
-  earth::GravityCache out_gravity_;  // along the output predictor's
-  NavState out_;        // output predictor at the newest sample
-  ImuSample out_prev_;  // newest sample
-  bool have_out_prev_ = false;
+  earth::GravityCache gravity_;  // along the delayed filter's track
+  OutputPredictor out_;          // at the newest sample
   // The delayed filter's next step (the oldest waiting sample), linearized
   // once the newest sample is in: the solution's covariance and the step
   // itself share it. t_ns is INT64_MIN when there is none.
@@ -139,13 +119,8 @@ class Navigator {
   NextStep next_;
   bool corrected_ = false;
 
-  std::int64_t last_mag_fused_ns_ = INT64_MIN, last_constraint_ns_ = INT64_MIN;
   std::int64_t last_gps_ok_ns_ = INT64_MIN, last_fault_ns_ = INT64_MIN;
   std::int64_t last_reset_ns_ = INT64_MIN;
-  Eigen::Vector3d ref_r_e_m_ = Eigen::Vector3d::Constant(1e30), ref_B_e_ = Eigen::Vector3d::Zero(),
-                  ref_B_n_ = Eigen::Vector3d::Zero();
-  bool gps_in_epoch_ = false;
-  GpsSample epoch_gps_;
   NavCounters counters_;
   LinearizationObserver* observer_ = nullptr;
 };

@@ -18,6 +18,7 @@ class RingBuffer {
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return data_.size(); }
   bool empty() const { return size_ == 0; }
+  bool full() const { return size_ == data_.size(); }
   const T& front() const { return data_[head_]; }
   const T& back() const { return (*this)[size_ - 1]; }
   /// i-th element from the front.

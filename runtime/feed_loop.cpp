@@ -58,11 +58,19 @@ std::string run_summary(const FeedResult& r) {
   if (!std::isnan(r.aligned_at_s)) o << " (aligned at t = " << r.aligned_at_s << " s)";
   else o << " (never aligned: no GPS fix, or no static/moving period to align in)";
   o << "\nimu: " << c.imu_samples << " samples, " << c.imu_rejected << " rejected, " << c.imu_gaps << " gaps";
+  if (c.imu_coasted) o << " (" << c.imu_coasted << " coasted over)";
+  if (c.imu_saturated) o << ", " << c.imu_saturated << " saturated (left out)";
+  if (c.imu_stale) o << ", " << c.imu_stale << " after lost data";
+  if (c.imu_overflow) o << ", " << c.imu_overflow << " processed early (delay line full)";
   if (r.thermal_compensated) o << ", " << r.thermal_compensated << " thermally compensated";
   o << "\ngps: " << c.gps_received << " received, " << c.gps_invalid << " invalid, " << c.gps_late << " late, "
     << c.gps_dropped << " dropped, " << c.gps_resets << " resets";
+  if (c.gps_stale) o << ", " << c.gps_stale << " after lost data";
   o << "\nmag: " << c.mag_received << " received, " << c.mag_invalid << " invalid, " << c.mag_late << " late, "
     << c.mag_gate_magnitude << " magnitude-gated, " << c.mag_gate_dip << " dip-gated";
+  if (c.mag_dropped) o << ", " << c.mag_dropped << " dropped";
+  if (c.mag_saturated) o << ", " << c.mag_saturated << " saturated (not fused)";
+  if (c.mag_stale) o << ", " << c.mag_stale << " after lost data";
   o << "\nupdates: " << c.updates << " epochs, " << c.iterations << " iterations, " << c.numerical_faults
     << " numerical faults";
   for (int t = 0; t < kMeasTypeCount; ++t)

@@ -13,14 +13,22 @@ class Collect final : public drv::SampleSink {
  public:
   explicit Collect(RunInputs& in) : in_(in) {}
   void imu(const drv::ImuReading& r) override {
-    in_.imu.push_back(r.payload);
+    in_.imu.push_back(flagged(r));
     if (r.meta.flags & drv::kSaturated) ++saturated;
   }
-  void gps(const drv::GpsReading& r) override { in_.gps.push_back(r.payload); }
-  void mag(const drv::MagReading& r) override { in_.mag.push_back(r.payload); }
+  void gps(const drv::GpsReading& r) override { in_.gps.push_back(flagged(r)); }
+  void mag(const drv::MagReading& r) override { in_.mag.push_back(flagged(r)); }
   std::uint64_t saturated = 0;
 
  private:
+  // The filter acts on the drivers' flags (docs/filter.md, "Flagged samples").
+  template <class P>
+  static P flagged(const drv::Stamped<P>& r) {
+    P p = r.payload;
+    p.flags.saturated = (r.meta.flags & drv::kSaturated) != 0;
+    p.flags.stale = (r.meta.flags & drv::kStale) != 0;
+    return p;
+  }
   RunInputs& in_;
 };
 

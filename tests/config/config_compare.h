@@ -26,7 +26,7 @@ class ConfigDiff {
     NAVD_EQ(states.accel_nonorth), NAVD_EQ(states.gyro_scale), NAVD_EQ(states.gyro_misalign);
     NAVD_EQ(states.accel_temp), NAVD_EQ(states.mag_bias), NAVD_EQ(states.lever_arm);
     NAVD_EQ(states.gps_time_offset);
-    NAVD_EQ(imu.rate_hz), NAVD_EQ(imu.data), NAVD_EQ(imu.accel_vrw_mps_per_sqrts);
+    NAVD_EQ(imu.rate_hz), NAVD_EQ(imu.max_gap_s), NAVD_EQ(imu.accel_vrw_mps_per_sqrts);
     NAVD_EQ(imu.gyro_arw_rad_per_sqrts), NAVD_EQ(imu.bias_process), NAVD_EQ(imu.bias_tau_s);
     NAVD_EQ(imu.accel_bias_sigma_mps2), NAVD_EQ(imu.accel_bias_process);
     NAVD_EQ(imu.gyro_bias_sigma_radps), NAVD_EQ(imu.gyro_bias_process);
@@ -47,6 +47,7 @@ class ConfigDiff {
     NAVD_EQ(constraints.zupt_sigma_mps), NAVD_EQ(constraints.zaru_sigma_radps);
     NAVD_EQ(constraints.nhc_sigma_mps), NAVD_EQ(constraints.nhc_rate_hz);
     NAVD_EQ(constraints.nhc_min_speed_mps), NAVD_EQ(constraints.static_window_s);
+    NAVD_EQ(constraints.nhc_gate_probability), NAVD_EQ(constraints.zupt_gate_probability);
     NAVD_EQ(constraints.static_accel_std_mps2), NAVD_EQ(constraints.static_gyro_std_radps);
     NAVD_EQ(constraints.static_gps_speed_mps), NAVD_EQ(constraints.static_rate_radps);
     NAVD_EQ(constraints.static_max_speed_mps);

@@ -142,7 +142,9 @@ NavdConfig non_default() {
                   &s.gyro_misalign, &s.accel_temp, &s.mag_bias, &s.lever_arm, &s.gps_time_offset})
     *b = !*b;
   f.imu.rate_hz = 400.0;
-  f.imu.data = ImuData::Increment;
+  f.imu.max_gap_s = 0.25;
+  f.constraints.nhc_gate_probability = 0.999;
+  f.constraints.zupt_gate_probability = 0.99;
   f.imu.C_b_v = euler_to_C_b_n(0.01, -0.02, 3.0);
   f.imu.accel_vrw_mps_per_sqrts = 0.0123;
   f.imu.gyro_arw_rad_per_sqrts = 3.3e-5;
@@ -382,6 +384,13 @@ lever_arm = true
   EXPECT_EQ(c.output.nis_log, "nis.csv");
   EXPECT_TRUE(c.filter.states.lever_arm);
   EXPECT_EQ(c.source, "out.toml");
+}
+
+// imu.data did nothing: old files that carry it still load, new ones do not
+// get it.
+TEST(ConfigLoader, RetiredImuDataIsAcceptedAndNoLongerWritten) {
+  EXPECT_NO_THROW(parse_config("[imu]\ndata = \"increment\"\n", "old.toml"));
+  EXPECT_EQ(to_toml(NavdConfig{}).find("\ndata = "), std::string::npos);
 }
 
 }  // namespace

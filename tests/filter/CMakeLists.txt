@@ -2,5 +2,5 @@
 # counts while a test asks it to).
 navd_add_test(test_filter LABEL unit
   SOURCES rotation_test.cpp earth_test.cpp strapdown_test.cpp jacobian_test.cpp iekf_test.cpp
-          navigator_test.cpp alloc_counter.cpp
+          navigator_test.cpp horizon_test.cpp alloc_counter.cpp
   LIBS navfilter navsim)

@@ -1,5 +1,5 @@
 // The Navigator on simulated van drives: no heap allocation per sample,
-// bit-identical reruns, and centimetre-free accuracy on error-free data.
+// and centimetre-free accuracy on error-free data.
 #include "filter/navigator.h"
 
 #include <gtest/gtest.h>
@@ -10,35 +10,16 @@
 #include "alloc_counter.h"
 #include "runtime/magnetic_setup.h"
 #include "filter_fixtures.h"
-#include "tools/sim/simulator.h"
+#include "van_replay.h"
 
 namespace navd {
 namespace {
 
 using test::kDeg;
 
-// Feeds a simulation to the navigator in arrival order (GPS at its receive
-// time) and calls after(k) after IMU sample k.
-void replay(Navigator& nav, const sim::Simulation& s, std::size_t first, std::size_t last,
-            std::size_t& gps_next, std::size_t& mag_next,
-            const std::function<void(std::size_t)>& after) {
-  for (std::size_t k = first; k < last && k < s.imu.size(); ++k) {
-    const std::int64_t t = s.imu[k].t_ns;
-    while (gps_next < s.gps.size() && s.gps[gps_next].t_rx_ns <= t) nav.push_gps(s.gps[gps_next++]);
-    while (mag_next < s.mag.size() && s.mag[mag_next].t_ns <= t) nav.push_mag(s.mag[mag_next++]);
-    nav.push_imu(s.imu[k]);
-    after(k);
-  }
-}
-
-std::size_t index_at(const sim::Simulation& s, double t_s) {
-  return static_cast<std::size_t>(t_s * s.scenario.imu.rate_hz + 0.5);
-}
-
-const sim::Simulation& van_150s() {
-  static const sim::Simulation s = sim::simulate(sim::load_scenario("van"), 7, 150.0);
-  return s;
-}
+using test::index_at;
+using test::replay;
+using test::van_150s;
 
 // Aligned at rest, then 10 s at rest (ZUPT, ZARU) and 70 s of driving (GPS,
 // magnetometer, NHC, turns) without one allocation.
@@ -89,36 +70,6 @@ TEST(Navigator, AllocationCounterCountsMallocAndNew) {
   const long n = test::stop_counting_allocations();
   EXPECT_EQ(n, 2);
   EXPECT_GT(M.norm() + v[999], 0.0);
-}
-
-bool same(const Solution& a, const Solution& b) {
-  return a.t_ns == b.t_ns && a.status == b.status && a.r_e_m == b.r_e_m && a.v_n_mps == b.v_n_mps &&
-         a.rpy_rad == b.rpy_rad && a.P_nav_n == b.P_nav_n && a.sigma == b.sigma &&
-         a.position.lat_rad == b.position.lat_rad && a.position.lon_rad == b.position.lon_rad &&
-         a.position.h_m == b.position.h_m && a.estimate.imu.b_a_mps2 == b.estimate.imu.b_a_mps2 &&
-         a.estimate.imu.b_g_radps == b.estimate.imu.b_g_radps;
-}
-
-TEST(Navigator, SameSamplesGiveBitIdenticalSolutions) {
-  const sim::Simulation& s = van_150s();
-  const FilterConfig& cfg = s.config.filter;
-  const MagneticReference mag_ref = runtime::magnetic_reference(cfg);
-  Navigator c(cfg, &mag_ref), d(cfg, &mag_ref);
-  std::size_t gc = 0, mc = 0, gd = 0, md = 0;
-  long compared = 0, different = 0;
-  Solution sa, sb;
-  for (std::size_t k = 0; k < s.imu.size(); ++k) {
-    replay(c, s, k, k + 1, gc, mc, [](std::size_t) {});
-    replay(d, s, k, k + 1, gd, md, [](std::size_t) {});
-    const bool hc = c.solution(sa), hd = d.solution(sb);
-    ASSERT_EQ(hc, hd);
-    if (!hc) continue;
-    ++compared;
-    different += !same(sa, sb);
-  }
-  std::printf("[ determinism ] %ld solutions compared, %ld differ\n", compared, different);
-  EXPECT_GT(compared, 20000);
-  EXPECT_EQ(different, 0);
 }
 
 // Error-free sensors: the estimate converges onto the truth.
@@ -172,8 +123,15 @@ TEST(Navigator, GpsThatStaysRejectedResetsThePositionToIt) {
   Navigator nav(s.config.filter, &ref);
   std::size_t gn = 0, mn = 0;
   NavStatus status_after_reset = NavStatus::Aligning;
+  OutputJump jump;
   replay(nav, s, 0, s.imu.size(), gn, mn, [&](std::size_t) {
-    if (nav.counters().gps_resets == 1 && status_after_reset == NavStatus::Aligning) status_after_reset = nav.status();
+    if (nav.counters().gps_resets == 1 && status_after_reset == NavStatus::Aligning) {
+      status_after_reset = nav.status();
+      Solution at_reset;
+      nav.solution(at_reset);
+      jump = at_reset.jump;
+      EXPECT_EQ(jump.t_ns, at_reset.t_ns) << "the jump is published with the solution it moved";
+    }
   });
   const NavCounters& c = nav.counters();
   EXPECT_GT(c.rejected[static_cast<int>(MeasType::GpsPos)], 0);
@@ -184,6 +142,10 @@ TEST(Navigator, GpsThatStaysRejectedResetsThePositionToIt) {
   const GpsSample& last = s.gps.back();
   const double north_m = (sol.position.lat_rad - last.lat_rad) * 6.37e6;
   EXPECT_LT(std::fabs(north_m), 1.0) << "the solution follows the jumped GPS after the reset";
+  // The reset's jump is published, so that a consumer can tell it from motion.
+  EXPECT_NEAR(jump.dr_n_m.x(), jump_m, 2.0);
+  EXPECT_LT(jump.dr_n_m.tail<2>().norm(), 2.0);
+  EXPECT_LT(std::fabs(jump.dyaw_rad), 0.01);
 }
 
 struct CountingObserver : LinearizationObserver {

@@ -163,7 +163,6 @@ TEST_F(NavtoolCli, KfGinsFormatsRunThroughTheFilter) {
   }
   std::vector<std::string> cfg = lines_of(f("navd.toml"));
   for (auto& l : cfg) {
-    if (l.rfind("data = ", 0) == 0) l = "data = \"increment\"";
     if (l.rfind("mode = \"vector\"", 0) == 0) l = "mode = \"off\"";
   }
   write_lines(dir_ / "kf.toml", cfg);

@@ -29,7 +29,6 @@ NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& 
   ImuConfig& i = f.imu;
   const ImuLevels& l = sc.imu;
   i.rate_hz = l.rate_hz;
-  i.data = ImuData::Rate;
   i.gyro_arw_rad_per_sqrts = level_or(l.gyro_arw_rad_per_sqrts, i.gyro_arw_rad_per_sqrts);
   i.accel_vrw_mps_per_sqrts = level_or(l.accel_vrw_mps_per_sqrts, i.accel_vrw_mps_per_sqrts);
   // Over runs much shorter than tau the Gauss-Markov instability is a random

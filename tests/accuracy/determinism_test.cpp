@@ -1,0 +1,42 @@
+// A run is a deterministic function of its inputs (filter/navigator.h): the
+// solution file of a fixed simulated drive has a known checksum, kept here.
+// A change of the filter's arithmetic changes it on purpose; update the
+// value then, and say why in the commit.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <unistd.h>
+
+#include "io/nav_csv.h"
+#include "tests/accuracy/drive.h"
+#include "tools/sim/scenario.h"
+
+namespace navd::test {
+namespace {
+
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+constexpr std::uint64_t kVan120sSolutionFnv1a = 0;
+
+TEST(Determinism, TheVanDrivesSolutionFileHasItsKnownChecksum) {
+  const sim::Simulation sim = sim::simulate(sim::load_scenario("van"), 1, 120.0);
+  const Drive d = run_drive(sim, sim.config, 0.0);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("navd_determinism_" + std::to_string(getpid()) + ".csv");
+  io::write_table_csv(file.string(), d.solution);
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::filesystem::remove(file);
+  EXPECT_GT(d.solution.rows(), 20000u);
+  EXPECT_EQ(fnv1a(bytes), kVan120sSolutionFnv1a) << std::hex << "0x" << fnv1a(bytes);
+}
+
+}  // namespace
+}  // namespace navd::test
