@@ -259,6 +259,7 @@ TEST(ConfigLoader, ToTomlRoundTripsANonDefaultConfig) {
   NavdConfig rw = once;
   rw.filter.imu.bias_process = BiasProcess::RandomWalk;
   rw.filter.imu.thermal = ThermalModel{};
+  rw.filter.states.accel_temp = false;  // the temperature states need the thermal model
   rw.filter.mag_fixed_field = false;
   rw.filter.mag_fixed_field_n_nT.setZero();
   const NavdConfig rw_once = parse_config(to_toml(rw), "rw.toml");
