@@ -23,7 +23,7 @@ std::uint64_t fnv1a(const std::string& bytes) {
   return h;
 }
 
-constexpr std::uint64_t kVan120sSolutionFnv1a = 0;
+constexpr std::uint64_t kVan120sSolutionFnv1a = 0x47de064132523464;
 
 TEST(Determinism, TheVanDrivesSolutionFileHasItsKnownChecksum) {
   const sim::Simulation sim = sim::simulate(sim::load_scenario("van"), 1, 120.0);
