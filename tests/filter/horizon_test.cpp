@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "filter/navigator.h"
+#include "runtime/feed_loop.h"
 #include "runtime/magnetic_setup.h"
 #include "van_replay.h"
 
@@ -231,6 +232,44 @@ TEST(Horizon, AFullDelayLineIsCountedAndLosesNoSample) {
   ASSERT_TRUE(nav.aligned());
   // Every sample reached the delayed filter: it lags by one capacity.
   EXPECT_EQ(nav.state().nav.t_ns, s.imu[s.imu.size() - capacity - 1].t_ns);
+}
+
+// The "new solution" signal: output_t_ns() is the time solution() would
+// give, the newest sample's, without computing it; the feeding loop asks for
+// a solution only on the output grid.
+TEST(Horizon, OutputTimeTellsWhenASolutionIsDue) {
+  const sim::Simulation& s = van_150s();
+  const MagneticReference ref = runtime::magnetic_reference(s.config.filter);
+  Navigator nav(s.config.filter, &ref);
+  std::size_t g = 0, m = 0;
+  long compared = 0, different = 0;
+  Solution sol;
+  replay(nav, s, 0, s.imu.size(), g, m, [&](std::size_t k) {
+    if (!nav.aligned()) return;
+    ++compared;
+    different += nav.output_t_ns() != s.imu[k].t_ns || !nav.solution(sol) || sol.t_ns != nav.output_t_ns();
+  });
+  EXPECT_GT(compared, 20000);
+  EXPECT_EQ(different, 0);
+
+  NavdConfig cfg = s.config;
+  cfg.filter.filter.output_rate_hz = 10.0;
+  std::vector<std::int64_t> times;
+  runtime::FeedLoop loop(cfg, &ref, false, {[&](const Solution& x) { times.push_back(x.t_ns); }, {}});
+  std::size_t gi = 0, mi = 0;
+  for (const ImuSample& x : s.imu) {
+    while (gi < s.gps.size() && s.gps[gi].t_rx_ns <= x.t_ns) loop.gps(s.gps[gi++]);
+    while (mi < s.mag.size() && s.mag[mi].t_ns <= x.t_ns) loop.mag(s.mag[mi++]);
+    loop.imu(x);
+  }
+  const double aligned_s = loop.result().aligned_at_s;
+  ASSERT_FALSE(times.empty());
+  // One at the alignment, then one on each point of the 0.1 s grid (the
+  // van's IMU samples lie on it).
+  EXPECT_EQ(times.front(), s_to_ns(aligned_s));
+  EXPECT_NEAR(static_cast<double>(times.size()), (ns_to_s(s.imu.back().t_ns) - aligned_s) * 10.0 + 1.0, 1.0);
+  for (std::size_t i = 1; i < times.size(); ++i) EXPECT_EQ(times[i] % (100 * kMs), 0) << i;
+  for (std::size_t i = 2; i < times.size(); ++i) EXPECT_EQ(times[i] - times[i - 1], 100 * kMs) << i;
 }
 
 TEST(DelayLine, CapacityFollowsTheDocumentedFormula) {
