@@ -142,7 +142,9 @@ NavdConfig non_default() {
                   &s.gyro_misalign, &s.accel_temp, &s.mag_bias, &s.lever_arm, &s.gps_time_offset})
     *b = !*b;
   f.imu.rate_hz = 400.0;
-  f.imu.data = ImuData::Increment;
+  f.imu.max_gap_s = 0.25;
+  f.constraints.nhc_gate_probability = 0.999;
+  f.constraints.zupt_gate_probability = 0.99;
   f.imu.C_b_v = euler_to_C_b_n(0.01, -0.02, 3.0);
   f.imu.accel_vrw_mps_per_sqrts = 0.0123;
   f.imu.gyro_arw_rad_per_sqrts = 3.3e-5;
@@ -266,6 +268,7 @@ TEST(ConfigLoader, ToTomlRoundTripsANonDefaultConfig) {
   NavdConfig rw = once;
   rw.filter.imu.bias_process = BiasProcess::RandomWalk;
   rw.filter.imu.thermal = ThermalModel{};
+  rw.filter.states.accel_temp = false;  // the temperature states need the thermal model
   rw.filter.mag_fixed_field = false;
   rw.filter.mag_fixed_field_n_nT.setZero();
   const NavdConfig rw_once = parse_config(to_toml(rw), "rw.toml");
@@ -423,6 +426,13 @@ rate_hz = 5
   const UdpEndpoint e = parse_udp_endpoint(u.nav.destinations[1]);
   EXPECT_EQ(e.host, "239.255.0.1");
   EXPECT_EQ(e.port, 9001);
+}
+
+// imu.data did nothing: old files that carry it still load, new ones do not
+// get it.
+TEST(ConfigLoader, RetiredImuDataIsAcceptedAndNoLongerWritten) {
+  EXPECT_NO_THROW(parse_config("[imu]\ndata = \"increment\"\n", "old.toml"));
+  EXPECT_EQ(to_toml(NavdConfig{}).find("\ndata = "), std::string::npos);
 }
 
 }  // namespace

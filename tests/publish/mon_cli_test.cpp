@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "../navtool_process.h"
+#include "tests/support/process.h"
 #include "daemon/udp_publisher.h"
 #include "publish_fixture.h"
 #include "runtime/status_report.h"
