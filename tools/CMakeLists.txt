@@ -1,5 +1,7 @@
 # navsim: trajectories and sensor models of `navtool sim`.
 # navpost: the evaluation against truth and its plot behind `navtool eval`.
+# navreplay: `navtool replay`, a recording played onto ptys, Modbus servers
+# and CAN (hardware in the loop).
 # navtool: the command, one file per subcommand in tools/navtool/.
 file(GLOB NAVSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(navsim STATIC ${NAVSIM_SOURCES})
@@ -12,7 +14,11 @@ file(GLOB NAVPOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.c
 add_library(navpost STATIC ${NAVPOST_SOURCES})
 target_link_libraries(navpost PUBLIC navfilter navio)
 
+file(GLOB NAVREPLAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.cpp)
+add_library(navreplay STATIC ${NAVREPLAY_SOURCES})
+target_link_libraries(navreplay PUBLIC navruntime navtransport)
+
 file(GLOB NAVTOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/navtool/*.cpp)
 add_executable(navtool ${NAVTOOL_SOURCES})
-target_link_libraries(navtool PRIVATE navsim navpost navruntime navdrivers CLI11::CLI11)
+target_link_libraries(navtool PRIVATE navsim navpost navreplay navruntime navdrivers CLI11::CLI11)
 install(TARGETS navtool DESTINATION ${CMAKE_INSTALL_BINDIR})
