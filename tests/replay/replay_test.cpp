@@ -43,8 +43,11 @@ std::string pacing_line(const std::string& report) {
   return std::regex_search(report, m, std::regex("pacing error[^\n]*")) ? m[0].str() : "";
 }
 
-// Reads the slave of the replay's pty until the replay closes it.
-std::vector<std::uint8_t> read_until_hangup(const std::string& path, ReplayProcess& p) {
+// Reads the slave of the replay's pty until the replay closes it, at the
+// latest by `within` (a replay that does not stop by itself fails there).
+std::vector<std::uint8_t> read_until_hangup(const std::string& path, ReplayProcess& p,
+                                            std::chrono::seconds within) {
+  const auto until = std::chrono::steady_clock::now() + within;
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOCTTY);
   EXPECT_GE(fd, 0) << path;
   termios t{};
@@ -57,6 +60,10 @@ std::vector<std::uint8_t> read_until_hangup(const std::string& path, ReplayProce
     pollfd pf{fd, POLLIN, 0};
     if (::poll(&pf, 1, 200) == 0) {
       if (!p.running()) break;
+      if (std::chrono::steady_clock::now() > until) {
+        ADD_FAILURE() << "the replay did not stop at the end of the recording";
+        break;
+      }
       continue;
     }
     const ssize_t n = ::read(fd, b, sizeof b);
@@ -73,7 +80,8 @@ TEST(ReplayPty, AReaderOnTheGpsPtyGetsExactlyTheRecordedBytes) {
   ReplayProcess p({drive.navlog(), "--speed", "4", "--delay", "0.5", "--gps-pty", link});
   const std::string endpoint = p.line_starting("stream 1 ");
   ASSERT_NE(endpoint.find("(link " + link + ")"), std::string::npos) << endpoint;
-  const std::vector<std::uint8_t> got = read_until_hangup(link, p);
+  // 8 s of recording at 4x: 2 s and the delay.
+  const std::vector<std::uint8_t> got = read_until_hangup(link, p, std::chrono::seconds(20));
   std::string report;
   ASSERT_EQ(p.wait(30.0, &report), 0) << report;
   const RecordedStream& gps = drive.stream(kGpsStream);
@@ -156,6 +164,7 @@ TEST_P(ReplayModbus, AClientReadsTheRecordedRegistersAndTheImuDecoderDecodesEver
   while (p.running()) {
     const bool ok = drv::poll_adc_card(client, cfg.devices.imu, decoder, drv::monotonic_ns()) ==
                     drv::ReadResult::Ok;
+    if (!ok && !p.running()) break;  // the server ended with the recording
     // Refused only while the recording has not given the ring yet.
     (capture.blocks.size() > 1 ? failed_later : busy) += ok ? 0 : 1;
     std::this_thread::sleep_for(period);
@@ -216,13 +225,14 @@ TEST(ReplayPacing, DeadlinesFollowTheRecordedTimesDividedByTheSpeed) {
 }
 
 TEST(ReplayPacing, FiguresAreNearestRankQuantiles) {
+  // Ten values: the 99th percentile is the largest (rank ceil(9.9) = 10).
   replay::PacingLog log;
-  for (int i = 100; i >= 1; --i) log.add(i * 1000);
+  for (const int v : {7, 3, 10, 1, 9, 5, 2, 8, 4, 6}) log.add(v * 1000);
   const replay::PacingFigures f = log.figures();
-  EXPECT_EQ(f.count, 100u);
-  EXPECT_EQ(f.p50_ns, 50'000);
-  EXPECT_EQ(f.p99_ns, 99'000);
-  EXPECT_EQ(f.max_ns, 100'000);
+  EXPECT_EQ(f.count, 10u);
+  EXPECT_EQ(f.p50_ns, 5'000);
+  EXPECT_EQ(f.p99_ns, 10'000);
+  EXPECT_EQ(f.max_ns, 10'000);
   EXPECT_EQ(replay::PacingLog().figures().count, 0u);
 }
 
