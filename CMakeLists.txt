@@ -30,6 +30,14 @@ endif()
 # gain noticeably from -O3 and from the machine's vector units being allowed.
 string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
 
+# navd is a system daemon: installed, it lives in /usr/sbin with its config in
+# /etc/navd (GNUInstallDirs maps the prefix /usr to /etc), as the systemd
+# unit and the Debian package expect. Everything installed without a
+# component is the runtime component; headers and libraries are `dev`.
+if(PROJECT_IS_TOP_LEVEL AND CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX /usr CACHE PATH "Install prefix" FORCE)
+endif()
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 include(GNUInstallDirs)
 include(cmake/NavdTargets.cmake)
 include(cmake/NavdGeographicLib.cmake)
@@ -63,6 +71,7 @@ if(NAVD_ALL)
   if(NAVD_TRANSPORTS)
     add_subdirectory(daemon)
     add_subdirectory(tools)
+    add_subdirectory(systemd)
   endif()
 endif()
 navd_headers(${_navd_headers})
@@ -75,6 +84,10 @@ install(EXPORT navdTargets NAMESPACE navd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/
 install(FILES ${PROJECT_BINARY_DIR}/navdConfig.cmake ${PROJECT_BINARY_DIR}/navdConfigVersion.cmake
               cmake/NavdGeographicLib.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/navd COMPONENT dev)
+
+if(NAVD_ALL AND NAVD_TRANSPORTS)
+  include(cmake/NavdPackage.cmake)
+endif()
 
 if(NAVD_TESTS AND NAVD_ALL AND NAVD_TRANSPORTS)
   enable_testing()
