@@ -9,6 +9,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -18,6 +19,7 @@
 #include "drivers/imu/adc_card_poll.h"
 #include "drivers/imu/adc_imu_decoder.h"
 #include "drivers/imu/calibration_file.h"
+#include "drivers/mag/mag_modbus.h"
 #include "drivers/transport/can_receiver.h"
 #include "drivers/transport/clock.h"
 #include "drivers/transport/modbus_client.h"
@@ -94,17 +96,19 @@ TEST(ReplayPty, AReaderOnTheGpsPtyGetsExactlyTheRecordedBytes) {
   std::cout << pacing_line(report) << "\n";
 }
 
-// Captures every block the client reads and feeds it to the card's decoder.
+// Captures every block a client reads and feeds it to the device's decoder,
+// counting the samples it gives.
 struct DecodingCapture final : drv::RecordSink, drv::SampleSink {
-  explicit DecodingCapture(drv::AdcImuDecoder& d) : decoder(d) {}
+  explicit DecodingCapture(drv::Decoder& d) : decoder(d) {}
   void record(const drv::RawRecord& r) override {
     blocks.emplace_back(r.data, r.data + r.size);
     decoder.feed(r, *this);
   }
-  void imu(const drv::ImuReading&) override { ++scans; }
-  drv::AdcImuDecoder& decoder;
+  void imu(const drv::ImuReading&) override { ++samples; }
+  void mag(const drv::MagReading&) override { ++samples; }
+  drv::Decoder& decoder;
   std::vector<std::vector<std::uint8_t>> blocks;
-  std::uint64_t scans = 0;
+  std::uint64_t samples = 0;
 };
 
 std::uint64_t counter(const drv::Decoder& d, const std::string& name) {
@@ -113,6 +117,36 @@ std::uint64_t counter(const drv::Decoder& d, const std::string& name) {
     if (name == n) value = v;
   });
   return value;
+}
+
+// Every block read (but those of `skip_size` bytes) is one the device gave on
+// the vehicle, in recorded order; returns how many distinct ones were read.
+std::size_t expect_recorded_in_order(const std::vector<std::vector<std::uint8_t>>& blocks,
+                                     const RecordedStream& recorded, std::size_t skip_size,
+                                     std::size_t& reads) {
+  // A block's contents may recur (a fluxgate at rest): each read is matched
+  // to the first recording of them at or after the one read before.
+  std::map<std::vector<std::uint8_t>, std::vector<std::size_t>> index;
+  for (std::size_t i = 0; i < recorded.payloads.size(); ++i) index[recorded.payloads[i]].push_back(i);
+  std::size_t last = 0, distinct = 0;
+  reads = 0;
+  for (const auto& b : blocks) {
+    if (b.size() == skip_size) continue;
+    ++reads;
+    const auto it = index.find(b);
+    if (it == index.end()) {
+      ADD_FAILURE() << "a block that was never recorded";
+      break;
+    }
+    const auto at = std::lower_bound(it->second.begin(), it->second.end(), last);
+    if (at == it->second.end()) {
+      ADD_FAILURE() << "the image went back in time";
+      break;
+    }
+    distinct += reads == 1 || *at != last;
+    last = *at;
+  }
+  return distinct;
 }
 
 // The scans the decoder gives from the recording itself.
@@ -162,9 +196,10 @@ TEST_P(ReplayModbus, AClientReadsTheRecordedRegistersAndTheImuDecoderDecodesEver
   const auto period = std::chrono::duration<double>(0.5 / cfg.devices.imu_link.poll_rate_hz);
   std::uint64_t busy = 0, failed_later = 0;
   while (p.running()) {
-    const bool ok = drv::poll_adc_card(client, cfg.devices.imu, decoder, drv::monotonic_ns()) ==
-                    drv::ReadResult::Ok;
-    if (!ok && !p.running()) break;  // the server ended with the recording
+    const drv::ReadResult r = drv::poll_adc_card(client, cfg.devices.imu, decoder, drv::monotonic_ns());
+    const bool ok = r == drv::ReadResult::Ok;
+    // The server went away: the end of the recording (the exit follows the close).
+    if (r == drv::ReadResult::Disconnected && p.wait(2.0) >= 0) break;
     // Refused only while the recording has not given the ring yet.
     (capture.blocks.size() > 1 ? failed_later : busy) += ok ? 0 : 1;
     std::this_thread::sleep_for(period);
@@ -173,19 +208,9 @@ TEST_P(ReplayModbus, AClientReadsTheRecordedRegistersAndTheImuDecoderDecodesEver
   ASSERT_EQ(p.wait(10.0, &report), 0) << report;
   std::cout << pacing_line(report) << "\n";
 
-  // Every block read is one the card gave on the vehicle, in recorded order.
   const RecordedStream& card = drive.stream(kCardStream);
-  std::map<std::vector<std::uint8_t>, std::size_t> index;
-  for (std::size_t i = 0; i < card.payloads.size(); ++i) index.emplace(card.payloads[i], i);
-  std::size_t last = 0, ring_reads = 0;
-  for (const auto& b : capture.blocks) {
-    if (b.size() == 4 + 2 * 2) continue;  // the serial-number read
-    ++ring_reads;
-    const auto it = index.find(b);
-    ASSERT_NE(it, index.end()) << "a block that was never recorded";
-    EXPECT_GE(it->second, last) << "the image went back in time";
-    last = it->second;
-  }
+  std::size_t ring_reads = 0;
+  expect_recorded_in_order(capture.blocks, card, 4 + 2 * 2, ring_reads);  // not the serial read
   const std::uint64_t expected = recorded_scans(cfg, cal, card);
   EXPECT_GT(ring_reads, card.payloads.size());
   EXPECT_EQ(played(report, kCardStream), card.payloads.size()) << report;
@@ -194,13 +219,52 @@ TEST_P(ReplayModbus, AClientReadsTheRecordedRegistersAndTheImuDecoderDecodesEver
   EXPECT_EQ(counter(decoder, "bad_records"), 0u);
   EXPECT_EQ(counter(decoder, "bad_slots"), 0u);
   // The last blocks may play after the final read: at most one ring (K scans).
-  EXPECT_GE(capture.scans + static_cast<std::uint64_t>(cfg.devices.imu.ring_size), expected);
-  EXPECT_LE(capture.scans, expected);
-  std::cout << "scans decoded " << capture.scans << " of " << expected << " recorded; " << ring_reads
+  EXPECT_GE(capture.samples + static_cast<std::uint64_t>(cfg.devices.imu.ring_size), expected);
+  EXPECT_LE(capture.samples, expected);
+  std::cout << "scans decoded " << capture.samples << " of " << expected << " recorded; " << ring_reads
             << " ring reads, " << busy << " failed (before the first block: server busy)\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Links, ReplayModbus, ::testing::Values(Link::Tcp, Link::Rtu));
+
+TEST(ReplayModbusMag, TheFluxgateModulesRegistersAreServedAsRecordedAndDecoded) {
+  SimulatedDrive drive(6.0, "[raw]\nmag_frames = \"modbus\"\n");
+  const NavdConfig cfg = runtime::config_from_log(drive.navlog());
+  const drv::MagModbusLayout& layout = cfg.devices.mag.modbus;
+  ASSERT_EQ(cfg.devices.mag.transport, drv::MagTransport::Modbus);
+  ReplayProcess p({drive.navlog(), "--delay", "0.5", "--mag-tcp", "0", "--gps-pty", drive.file("gps")});
+  std::smatch m;
+  const std::string endpoint = p.line_starting("stream " + std::to_string(cfg.devices.mag.stream) + " ");
+  ASSERT_TRUE(std::regex_search(endpoint, m, std::regex("modbus tcp 127\\.0\\.0\\.1:([0-9]+)"))) << endpoint;
+  drv::ModbusConfig mc;
+  mc.link = drv::ModbusTcpLink{"127.0.0.1", std::stoi(m[1])};
+  mc.unit = layout.unit;
+  mc.stream = cfg.devices.mag.stream;
+  mc.timeouts_before_reconnect = 0;
+  drv::ModbusMagDecoder decoder(cfg.devices.mag);
+  DecodingCapture capture(decoder);
+  drv::ModbusClient client(mc, capture);
+  client.open();
+  // Twice the module's rate, so that every conversion is read at least once.
+  const auto period = std::chrono::duration<double>(0.5 / layout.poll_rate_hz);
+  std::uint16_t regs[8];
+  while (p.running()) {
+    client.read_input_registers(layout.first_register, layout.channels, regs);
+    std::this_thread::sleep_for(period);
+  }
+  std::string report;
+  ASSERT_EQ(p.wait(10.0, &report), 0) << report;
+  const RecordedStream& module = drive.stream(cfg.devices.mag.stream);
+  std::size_t reads = 0;
+  const std::size_t distinct = expect_recorded_in_order(capture.blocks, module, 0, reads);
+  EXPECT_EQ(played(report, cfg.devices.mag.stream), module.payloads.size()) << report;
+  EXPECT_GE(distinct, module.payloads.size() * 9 / 10) << "of " << module.payloads.size();
+  // The module has no counter: every read is a sample (docs/drivers_mag.md).
+  EXPECT_EQ(capture.samples, reads);
+  EXPECT_EQ(counter(decoder, "unexpected_blocks"), 0u);
+  std::cout << distinct << " of " << module.payloads.size() << " recorded blocks read (" << reads
+            << " reads)\n";
+}
 
 TEST(ReplayStop, SigintStopsThePlayWithItsReport) {
   SimulatedDrive drive(8.0);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,8 +23,16 @@ struct RecordedStream {
 
 class SimulatedDrive {
  public:
-  explicit SimulatedDrive(double duration_s) {
-    const CommandResult r = navtool("sim --scenario van --seed 1 --duration " +
+  /// The van scenario, with `raw_toml` (a [raw] table: docs/simulator.md)
+  /// appended when given.
+  explicit SimulatedDrive(double duration_s, const std::string& raw_toml = "") {
+    std::string scenario = "van";
+    if (!raw_toml.empty()) {
+      scenario = dir_.file("scenario.toml");
+      std::ifstream van(std::string(NAVD_SOURCE_DIR) + "/tools/sim/scenarios/van.toml");
+      std::ofstream(scenario) << van.rdbuf() << "\n" << raw_toml;
+    }
+    const CommandResult r = navtool("sim --scenario " + scenario + " --seed 1 --duration " +
                                     std::to_string(duration_s) + " --out " + dir_.file("drive"));
     if (r.status != 0) ADD_FAILURE() << r.output;
     auto reader = drv::navlog::NavlogReader::open(navlog());

@@ -3,6 +3,7 @@
 // cannot take at that instant is counted, not waited for.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "drivers/raw_record.h"
@@ -19,6 +20,9 @@ class Output {
   /// What a navd config names to reach it, e.g. "pty /dev/pts/4 (link /tmp/gps)".
   virtual std::string endpoint() const = 0;
   virtual void visit_counters(const drv::CounterVisitor& v) const = 0;
+  /// Bytes played but not yet taken by the reader (a pty's line): the end
+  /// of a replay waits a little for them, since closing the line drops them.
+  virtual std::size_t unread() const { return 0; }
 };
 
 }  // namespace navd::replay

@@ -20,6 +20,8 @@ namespace {
 
 constexpr const char* kNoGpio = "GPIO edges: driving lines needs gpio-sim, which this tool does not use";
 
+constexpr std::int64_t kLinger_ns = 1'000'000'000, kLingerStep_ns = 10'000'000;
+
 bool readable(const pollfd& p) { return p.revents & (POLLIN | POLLHUP | POLLERR); }
 
 std::string us(std::int64_t ns) {
@@ -171,9 +173,22 @@ ReplayReport Player::run(drv::navlog::NavlogReader& reader, int stop_fd) {
       ++counts.not_played;
     }
   }
+  if (!rep.interrupted) linger(stop_fd);
   rep.pacing = pacing.figures();
   rep.text = report_text(rep);
   return rep;
+}
+
+void Player::linger(int stop_fd) {
+  const std::int64_t until = drv::monotonic_ns() + kLinger_ns;
+  const auto unread = [this] {
+    std::size_t n = 0;
+    for (const auto& [id, st] : streams_)
+      if (st.out) n += st.out->unread();
+    return n;
+  };
+  while (unread() > 0 && drv::monotonic_ns() < until)
+    if (!wait_until(drv::monotonic_ns() + kLingerStep_ns, stop_fd)) return;
 }
 
 std::string Player::report_text(const ReplayReport& r) const {

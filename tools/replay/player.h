@@ -12,6 +12,8 @@
 // each other at its recorded offset divided by `speed`, on an absolute
 // CLOCK_MONOTONIC timerfd deadline polled together with the Modbus servers'
 // descriptors (one thread: a read is answered with the image of its moment).
+// At the end it waits up to 1 s for the readers to take what is still in the
+// ptys' lines (closing a pty drops it), then stops by itself.
 #pragma once
 
 #include <cstdint>
@@ -82,6 +84,9 @@ class Player {
   // Waits for the deadline, answering Modbus reads meanwhile; false when stopped.
   bool wait_until(std::int64_t deadline_ns, int stop_fd);
   std::string report_text(const ReplayReport& r) const;
+  // After the last record: waits, at most 1 s and serving the Modbus
+  // clients meanwhile, while bytes are left in the lines for their readers.
+  void linger(int stop_fd);
 
   ReplayOptions options_;
   std::map<std::uint16_t, Stream> streams_;

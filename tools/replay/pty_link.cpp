@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <pty.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -33,6 +34,11 @@ PtyLink::PtyLink(const std::string& symlink) {
     throw std::runtime_error("symlink " + symlink + " -> " + slave_path_ + ": " + ec.message());
   }
   symlink_ = symlink;
+}
+
+std::size_t PtyLink::unread() const {
+  int n = 0;
+  return ioctl(slave_, FIONREAD, &n) == 0 && n > 0 ? static_cast<std::size_t>(n) : 0;
 }
 
 PtyLink::~PtyLink() {

@@ -6,6 +6,7 @@
 // here too: the line never hangs up while navd closes and reopens it.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace navd::replay {
@@ -19,6 +20,8 @@ class PtyLink {
   PtyLink& operator=(const PtyLink&) = delete;
 
   int master() const { return master_; }
+  /// Bytes written to the master that no reader of the slave has read yet.
+  std::size_t unread() const;
   /// The slave tty (/dev/pts/N).
   const std::string& slave_path() const { return slave_path_; }
   /// What a device config names: the symlink when there is one, else the slave.

@@ -48,6 +48,8 @@ bool SerialOutput::play(const drv::RawRecord& r) {
   return true;
 }
 
+std::size_t SerialOutput::unread() const { return pty_ ? pty_->unread() : 0; }
+
 const std::string& SerialOutput::path() const { return pty_ ? pty_->path() : device_; }
 
 std::string SerialOutput::endpoint() const {

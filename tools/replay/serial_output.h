@@ -32,6 +32,7 @@ class SerialOutput final : public Output {
   std::string endpoint() const override;
   /// bytes_written, bytes_dropped (the line was full, or the tty away).
   void visit_counters(const drv::CounterVisitor& v) const override;
+  std::size_t unread() const override;
   /// The path a device config names.
   const std::string& path() const;
 
