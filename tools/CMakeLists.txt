@@ -1,6 +1,8 @@
 # navsim: trajectories and sensor models of `navtool sim`.
 # navpost: the evaluation against truth and its plot behind `navtool eval`.
 # navmon: the view and listener of `navtool mon`.
+# navreplay: `navtool replay`, a recording played onto ptys, Modbus servers
+# and CAN (hardware in the loop).
 # navtool: the command, one file per subcommand in tools/navtool/.
 file(GLOB NAVSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(navsim STATIC ${NAVSIM_SOURCES})
@@ -17,7 +19,11 @@ file(GLOB NAVMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mon/*.cpp
 add_library(navmon STATIC ${NAVMON_SOURCES})
 target_link_libraries(navmon PUBLIC navconfig nlohmann_json::nlohmann_json)
 
+file(GLOB NAVREPLAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.cpp)
+add_library(navreplay STATIC ${NAVREPLAY_SOURCES})
+target_link_libraries(navreplay PUBLIC navruntime navtransport)
+
 file(GLOB NAVTOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/navtool/*.cpp)
 add_executable(navtool ${NAVTOOL_SOURCES})
-target_link_libraries(navtool PRIVATE navsim navpost navmon navruntime navdrivers CLI11::CLI11)
+target_link_libraries(navtool PRIVATE navsim navpost navreplay navmon navruntime navdrivers CLI11::CLI11)
 install(TARGETS navtool DESTINATION ${CMAKE_INSTALL_BINDIR})
