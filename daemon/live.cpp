@@ -20,6 +20,7 @@
 #include "daemon/udp_publisher.h"
 #include "drivers/imu/calibration_file.h"
 #include "drivers/transport/clock.h"
+#include "runtime/log_inputs.h"
 #include "runtime/magnetic_setup.h"
 #include "runtime/nmea_output.h"
 #include "runtime/sensor_set.h"

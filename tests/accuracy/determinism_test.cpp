@@ -6,22 +6,15 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <unistd.h>
 
 #include "io/nav_csv.h"
 #include "tests/accuracy/drive.h"
+#include "tests/support/file_bytes.h"
 #include "tools/sim/scenario.h"
 
 namespace navd::test {
 namespace {
-
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 constexpr std::uint64_t kVan120sSolutionFnv1a = 0x47de064132523464;
 
@@ -31,8 +24,7 @@ TEST(Determinism, TheVanDrivesSolutionFileHasItsKnownChecksum) {
   const std::filesystem::path file =
       std::filesystem::temp_directory_path() / ("navd_determinism_" + std::to_string(getpid()) + ".csv");
   io::write_table_csv(file.string(), d.solution);
-  std::ifstream in(file, std::ios::binary);
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string bytes = read_file(file.string());
   std::filesystem::remove(file);
   EXPECT_GT(d.solution.rows(), 20000u);
   EXPECT_EQ(fnv1a(bytes), kVan120sSolutionFnv1a) << std::hex << "0x" << fnv1a(bytes);

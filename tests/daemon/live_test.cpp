@@ -18,23 +18,20 @@
 #include <string>
 #include <thread>
 
+#include "tests/support/file_bytes.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/van_drive.h"
 
 namespace navd::test {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 // The van config with its devices on links that lead nowhere on this machine.
 std::string missing_devices_config(const TempDir& dir) {
   std::string c = read_file(van_drive_dir() + "/navd.toml");
   c = std::regex_replace(c, std::regex("host = \"[0-9.]+\""), "host = \"127.0.0.1\"");
   c = std::regex_replace(c, std::regex("port = 502"), "port = 1");  // nothing listens on port 1
-  c = std::regex_replace(c, std::regex("path = \"/dev/ttyUSB[01]\""), "path = \"" + dir.file("no-tty") + "\"");
+  c = std::regex_replace(c, std::regex("path = \"/dev/ttyUSB0\""), "path = \"" + dir.file("no-gps-tty") + "\"");
+  c = std::regex_replace(c, std::regex("path = \"/dev/ttyUSB1\""), "path = \"" + dir.file("no-mag-tty") + "\"");
   c = std::regex_replace(c, std::regex("calibration_file = \"calibration.toml\""),
                          "calibration_file = \"" + van_drive_dir() + "/calibration.toml\"");
   const std::string path = dir.file("navd.toml");
@@ -103,7 +100,8 @@ TEST(NavdLive, MissingDevicesAreReportedAndRetriedAndSigtermStopsItCleanly) {
   const std::string log = read_file(err);
   // Each missing device is reported once, with a journald priority, however
   // often it is retried.
-  for (const std::string& device : {std::string("serial ") + dir.file("no-tty"), std::string("127.0.0.1:1")}) {
+  for (const std::string& device :
+       {"serial " + dir.file("no-gps-tty"), "serial " + dir.file("no-mag-tty"), std::string("127.0.0.1:1")}) {
     const std::regex line("<4>navd: [^\n]*" + std::regex_replace(device, std::regex("[.]"), "[.]") +
                           "[^\n]*retrying");
     const auto n = std::distance(std::sregex_iterator(log.begin(), log.end(), line), std::sregex_iterator());

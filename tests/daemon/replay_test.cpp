@@ -3,31 +3,16 @@
 // run's solution file is a fixed function of its inputs.
 #include <gtest/gtest.h>
 
-#include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
+#include "tests/support/file_bytes.h"
 #include "tests/support/process.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/van_drive.h"
 
 namespace navd::test {
 namespace {
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// FNV-1a: a checksum kept in the test, so that any change of the solution
-// file shows up, not only a difference between two runs in one process.
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 TEST(NavdReplay, WritesTheSameSolutionFileAsNavtoolRunLog) {
   const std::string& van = van_drive_dir();

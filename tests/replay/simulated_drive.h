@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "drivers/navlog/navlog_reader.h"
-#include "tests/navtool_process.h"
-#include "tests/transport/temp_dir.h"
+#include "tests/support/process.h"
+#include "tests/support/temp_dir.h"
 
 namespace navd::test {
 

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "tests/navtool_process.h"
-#include "tests/transport/temp_dir.h"
+#include "tests/support/process.h"
+#include "tests/support/temp_dir.h"
 
 namespace navd::test {
 
