@@ -58,6 +58,12 @@ sigset_t stop_signals() {
   return s;
 }
 
+template <class Q>
+runtime::QueueStatus queue_status(const char* name, const Q& q) {
+  return {name, static_cast<std::int64_t>(q.capacity()), static_cast<std::int64_t>(q.high_water()),
+          static_cast<std::int64_t>(q.drops())};
+}
+
 // The filter thread's state: everything it touches is set up before it runs.
 class FilterThread {
  public:
@@ -117,12 +123,9 @@ class FilterThread {
       s.reconnects = static_cast<std::int64_t>(st->health().reconnects);
     }
     r.n_queues = 3;
-    r.queues[0] = {"imu", static_cast<std::int64_t>(q_.imu.capacity()), static_cast<std::int64_t>(q_.imu.high_water()),
-                   static_cast<std::int64_t>(q_.imu.drops())};
-    r.queues[1] = {"gps", static_cast<std::int64_t>(q_.gps.capacity()), static_cast<std::int64_t>(q_.gps.high_water()),
-                   static_cast<std::int64_t>(q_.gps.drops())};
-    r.queues[2] = {"mag", static_cast<std::int64_t>(q_.mag.capacity()), static_cast<std::int64_t>(q_.mag.high_water()),
-                   static_cast<std::int64_t>(q_.mag.drops())};
+    r.queues[0] = queue_status("imu", q_.imu);
+    r.queues[1] = queue_status("gps", q_.gps);
+    r.queues[2] = queue_status("mag", q_.mag);
     if (have_solution_) runtime::set_sensor_errors(last_, layout_, r);
     if (const std::size_t n = runtime::encode_status(r, cfg_.output.udp.device.c_str(), buf_.data(), buf_.size()))
       pub_.send(UdpStream::Status, buf_.data(), n);
