@@ -66,7 +66,7 @@ namespace navd {
 void derive_device_settings(NavdConfig& c) {
   DevicesConfig& d = c.devices;
   d.imu.use_data_ready = d.imu_data_ready.enabled;
-  d.imu.thermal_in_filter = thermal_stage(c.filter) == ThermalStage::Filter;
+  d.imu.thermal_in_filter = !decoder_removes_thermal_bias(c.filter);
   d.mag.serial.baud = d.mag_link.line.baud;
   d.mag.serial.bits_per_char = config_detail::bits_per_char(d.mag_link.line);
   d.mag.modbus.unit = d.mag_link.unit;

@@ -18,4 +18,10 @@ inline ThermalStage thermal_stage(const FilterConfig& f) {
   return f.states.accel_temp ? ThermalStage::Filter : ThermalStage::Samples;
 }
 
+/// Whether the IMU decoder removes the bias: then its samples reach the
+/// feeding loop compensated already (live and from a navlog alike).
+inline bool decoder_removes_thermal_bias(const FilterConfig& f) {
+  return thermal_stage(f) == ThermalStage::Samples;
+}
+
 }  // namespace navd

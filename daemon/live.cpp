@@ -74,10 +74,10 @@ class FilterThread {
         q_(q),
         sensors_(sensors),
         pub_(cfg.output.udp),
-        loop_(cfg, ref, thermal_stage(cfg.filter) == ThermalStage::Samples, sinks(), q) {
+        loop_(cfg, ref, decoder_removes_thermal_bias(cfg.filter), sinks(), q),
+        period_ns_(s_to_ns(1.0 / cfg.filter.imu.rate_hz)),
+        watchdog_ns_(notify_.watchdog_timeout_ns() / 2) {
     runtime::set_talker(nmea_cfg_, cfg.output.udp.nmea_talker.c_str());
-    period_ns_ = s_to_ns(1.0 / cfg.filter.imu.rate_hz);
-    watchdog_ns_ = notify_.watchdog_timeout_ns() / 2;
     for (const auto& t : sensors_) names_.push_back(t->device().name());
   }
 
@@ -163,8 +163,8 @@ class FilterThread {
   std::vector<std::string> names_;
   Solution last_;
   bool have_solution_ = false;
-  long period_ns_ = 5'000'000;
-  std::int64_t watchdog_ns_ = 0;
+  const long period_ns_;
+  const std::int64_t watchdog_ns_;  // half of systemd's WatchdogSec; 0: no watchdog
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

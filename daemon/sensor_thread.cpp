@@ -26,7 +26,6 @@ void SensorThread::open_with_backoff() {
   while (!stop_) {
     try {
       device_->open();
-      health_.open = true;
       log(Priority::Info, device_->name() + ": open");
       return;
     } catch (const std::exception& e) {

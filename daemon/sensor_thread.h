@@ -14,7 +14,6 @@
 namespace navd::daemon {
 
 struct SensorHealth {
-  std::atomic<bool> open{false};
   std::atomic<bool> stale{true};
   std::atomic<std::uint64_t> reconnects{0};
   std::atomic<std::uint64_t> open_failures{0};

@@ -49,7 +49,7 @@ LogInputs read_log_inputs(const NavdConfig& cfg, const std::string& navlog_path)
   out.calibration = std::move(cal.calibration);
   out.calibration_source = std::move(cal.source);
   SensorSet sensors(cfg.devices, out.calibration);
-  out.inputs.imu_compensated = thermal_stage(cfg.filter) == ThermalStage::Samples;
+  out.inputs.imu_compensated = decoder_removes_thermal_bias(cfg.filter);
 
   Collect sink(out.inputs);
   std::map<std::uint16_t, std::uint64_t> per_stream, unused;
