@@ -23,7 +23,10 @@ if(NAVD_WERROR)
   add_compile_options(-Werror)
 endif()
 if(NAVD_SANITIZE)
-  add_compile_options(-fsanitize=${NAVD_SANITIZE} -fno-omit-frame-pointer)
+  # GCC's flow analysis under the sanitizers' instrumentation reports
+  # maybe-uninitialized in libstdc++'s own headers (<regex>); a warning, not
+  # an error, there.
+  add_compile_options(-fsanitize=${NAVD_SANITIZE} -fno-omit-frame-pointer -Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=${NAVD_SANITIZE})
 endif()
 # RelWithDebInfo defaults to -O2; the filter's small fixed-size Eigen kernels

@@ -1,20 +1,19 @@
-// Interposes the glibc allocator in the test executable: every malloc,
-// calloc, realloc and aligned allocation (Eigen's aligned_malloc calls
-// std::malloc; libstdc++'s operator new calls malloc) is forwarded to glibc's
-// own __libc_* entry points and counted while counting is on.
+// Counts heap allocations per thread. In a plain build the glibc allocator is
+// interposed: every malloc, calloc, realloc and aligned allocation (Eigen's
+// aligned_malloc calls std::malloc; libstdc++'s operator new calls malloc) is
+// forwarded to glibc's own __libc_* entry points and counted while counting
+// is on. Under AddressSanitizer or ThreadSanitizer the sanitizer owns malloc
+// (interposing it as well crashes before main), so the count comes from the
+// allocation hook the sanitizer runtime calls on every allocation instead.
 #include "tests/support/alloc_counter.h"
 
 #include <cerrno>
 #include <cstddef>
 #include <new>
 
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void __libc_free(void* p);
-}
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define NAVD_SANITIZER_ALLOCATOR 1
+#endif
 
 namespace {
 // Per thread, so that a test can count what one thread (the daemon's filter
@@ -37,7 +36,24 @@ inline void count() {
 }
 }  // namespace
 
+#ifdef NAVD_SANITIZER_ALLOCATOR
+// sanitizer/allocator_interface.h, which GCC 12 does not install; the
+// function is in libasan and libtsan alike.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void on_malloc(const volatile void*, std::size_t) { count(); }
+void on_free(const volatile void*) {}
+const int kHooksInstalled = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+#else
 extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t n, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void* p);
+
 void* malloc(std::size_t size) noexcept {
   count();
   return __libc_malloc(size);
@@ -67,10 +83,14 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept
   return 0;
 }
 }
+#endif
 
 namespace navd::test {
 
 void start_counting_allocations() {
+#ifdef NAVD_SANITIZER_ALLOCATOR
+  (void)kHooksInstalled;
+#endif
   t_count = 0;
   t_counting = true;
 }

@@ -1,6 +1,7 @@
-// Counts heap allocations, per thread (malloc and friends are interposed in
-// alloc_counter.cpp for the whole test executable; operator new goes through
-// malloc).
+// Counts heap allocations, per thread: malloc and friends are interposed in
+// alloc_counter.cpp for the whole test executable (operator new goes through
+// malloc), or, under AddressSanitizer and ThreadSanitizer, counted by the
+// sanitizer's allocation hook.
 #pragma once
 
 namespace navd::test {
