@@ -3,6 +3,7 @@
 # navmon: the view and listener of `navtool mon`.
 # navreplay: `navtool replay`, a recording played onto ptys, Modbus servers
 # and CAN (hardware in the loop).
+# navcal: the off-line calibration procedures behind `navtool cal`.
 # navtool: the command, one file per subcommand in tools/navtool/.
 file(GLOB NAVSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(navsim STATIC ${NAVSIM_SOURCES})
@@ -10,6 +11,10 @@ target_link_libraries(navsim PUBLIC navfilter navio navconfig navruntime)
 file(GLOB NAVSIM_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/scenarios/*.toml)
 target_compile_definitions(navsim PRIVATE NAVSIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/sim/scenarios")
 set_source_files_properties(sim/builtin_scenarios.cpp PROPERTIES OBJECT_DEPENDS "${NAVSIM_SCENARIOS}")
+
+file(GLOB NAVCAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cal/*.cpp)
+add_library(navcal STATIC ${NAVCAL_SOURCES})
+target_link_libraries(navcal PUBLIC navfilter navio navdrivers navruntime)
 
 file(GLOB NAVPOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.cpp)
 add_library(navpost STATIC ${NAVPOST_SOURCES})
@@ -25,5 +30,5 @@ target_link_libraries(navreplay PUBLIC navruntime navtransport)
 
 file(GLOB NAVTOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/navtool/*.cpp)
 add_executable(navtool ${NAVTOOL_SOURCES})
-target_link_libraries(navtool PRIVATE navsim navpost navreplay navmon navruntime navdrivers CLI11::CLI11)
+target_link_libraries(navtool PRIVATE navsim navcal navpost navreplay navmon navruntime navdrivers CLI11::CLI11)
 install(TARGETS navtool DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,12 +6,7 @@
 namespace navd::drv {
 namespace {
 
-using Monomials = std::array<double, kPolyTerms>;
 
-// The monomials of equation 2 in u (own axis), v, w, by paper number.
-Monomials monomials(double u, double v, double w) {
-  return {1.0, u, u * u, u * u * u, u * u * u * u, v, v * v, w, w * w, u * v, u * w, v * w};
-}
 Monomials d_du(double u, double v, double w) {
   return {0, 1, 2 * u, 3 * u * u, 4 * u * u * u, 0, 0, 0, 0, v, w, 0};
 }
@@ -24,8 +19,6 @@ double dot(const std::array<double, kPolyTerms>& c, const Monomials& m) {
   return s;
 }
 
-// The other two axes of axis i, in x, y, z order.
-constexpr int kOther[3][2] = {{1, 2}, {0, 2}, {0, 1}};
 
 bool mapped(const std::array<int, 3>& ch) {
   return ch[0] != AdcImuConfig::kNone && ch[1] != AdcImuConfig::kNone &&
@@ -50,17 +43,18 @@ void TriadPolynomial::set(const std::array<AxisFit, 3>& fits, const int* terms, 
 
 Eigen::Vector3d TriadPolynomial::operator()(const Eigen::Vector3d& x) const {
   Eigen::Vector3d y;
-  for (int i = 0; i < 3; ++i) y(i) = dot(c_[i], monomials(x(i), x(kOther[i][0]), x(kOther[i][1])));
+  for (int i = 0; i < 3; ++i)
+    y(i) = dot(c_[i], equation2_monomials(x(i), x(kOtherAxes[i][0]), x(kOtherAxes[i][1])));
   return y;
 }
 
 Eigen::Matrix3d TriadPolynomial::jacobian(const Eigen::Vector3d& x) const {
   Eigen::Matrix3d J;
   for (int i = 0; i < 3; ++i) {
-    const double u = x(i), v = x(kOther[i][0]), w = x(kOther[i][1]);
+    const double u = x(i), v = x(kOtherAxes[i][0]), w = x(kOtherAxes[i][1]);
     J(i, i) = dot(c_[i], d_du(u, v, w));
-    J(i, kOther[i][0]) = dot(c_[i], d_dv(u, v, w));
-    J(i, kOther[i][1]) = dot(c_[i], d_dw(u, v, w));
+    J(i, kOtherAxes[i][0]) = dot(c_[i], d_dv(u, v, w));
+    J(i, kOtherAxes[i][1]) = dot(c_[i], d_dw(u, v, w));
   }
   return J;
 }
@@ -96,11 +90,15 @@ ImuCalibrator::ImuCalibrator(const ImuCalibration& cal, const AdcImuConfig& conf
   if (config.model == CalibrationModel::Paper) {
     require(cal.has_paper, dev + " has no [paper] coefficients, but the config asks for "
                                  "calibration_model = \"paper\"");
+    require(!cal.accel[0].c.empty(), dev + " has no [paper.accel] (navtool cal accel makes it)");
+    require(!cal.gyro[0].c.empty(), dev + " has no [paper.gyro] (navtool cal gyro makes it)");
     accel_poly_ = TriadPolynomial(cal.accel, kAccelTerms);
     gyro_poly_ = TriadPolynomial(cal.gyro, kGyroTerms);
   } else {
     require(cal.has_manufacturer, dev + " has no [manufacturer] coefficients, but the config "
                                         "asks for calibration_model = \"manufacturer\"");
+    require(!cal.accel_mfr[0].c.empty(), dev + " has no [manufacturer.accel]");
+    require(!cal.gyro_mfr[0].c.empty(), dev + " has no [manufacturer.gyro]");
     accel_poly_ = TriadPolynomial(cal.accel_mfr, kManufacturerTerms);
     gyro_poly_ = TriadPolynomial(cal.gyro_mfr, kManufacturerTerms);
   }

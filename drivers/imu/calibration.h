@@ -39,6 +39,16 @@ constexpr std::array<int, 12> kAccelTerms{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
 constexpr std::array<int, 9> kGyroTerms{0, 1, 2, 3, 5, 7, 9, 10, 11};
 constexpr std::array<int, 2> kManufacturerTerms{0, 1};
 
+/// The other two axes of axis i, in x, y, z order (v and w of equation 2).
+constexpr int kOtherAxes[3][2] = {{1, 2}, {0, 2}, {0, 1}};
+
+using Monomials = std::array<double, kPolyTerms>;
+
+/// The monomials of equation 2 in u (own axis), v, w, by paper number.
+inline Monomials equation2_monomials(double u, double v, double w) {
+  return {1.0, u, u * u, u * u * u, u * u * u * u, v, v * v, w, w * w, u * v, u * w, v * w};
+}
+
 /// One axis' fitted coefficients in its model's term order, with their covariance.
 struct AxisFit {
   std::vector<double> c;

@@ -157,14 +157,22 @@ void read_model(Table& root, const char* name, const toml::node& n, std::size_t 
     std::size_t n;
     std::array<AxisFit, 3>& out;
   } sensors[] = {{"accel", n_accel, accel}, {"gyro", n_gyro, gyro}};
+  // A calibration is made one procedure at a time (tilt table, then turn
+  // table): either sensor may be absent, not both.
+  bool any = false;
   for (const auto& s : sensors) {
-    Table sensor = model.sub(s.sensor, model.need(s.sensor));
+    const toml::node* n_sensor = model.take(s.sensor);
+    if (!n_sensor) continue;
+    any = true;
+    Table sensor = model.sub(s.sensor, *n_sensor);
     for (int i = 0; i < 3; ++i) {
       Table axis = sensor.sub(kAxes[i], sensor.need(kAxes[i]));
       s.out[i] = read_fit(axis, s.n);
     }
     sensor.done();
   }
+  if (!any) model.fail(nullptr, "accel", "missing: give [" + model.key("accel") + "] or [" +
+                                             model.key("gyro") + "] (or both)");
   model.done();
 }
 
@@ -278,7 +286,7 @@ void write_model(std::ostream& out, const char* name, const std::array<AxisFit, 
     const std::string& terms;
   } sensors[] = {{"accel", accel, accel_terms}, {"gyro", gyro, gyro_terms}};
   for (const auto& s : sensors)
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 3 && !s.fits[0].c.empty(); ++i) {
       const AxisFit& f = s.fits[i];
       out << "\n[" << name << '.' << s.sensor << '.' << kAxes[i] << "]\n# " << s.terms << '\n'
           << "coeff = ";
@@ -340,7 +348,29 @@ ImuCalibration read_calibration(const std::string& path) {
   return parse_calibration(s.str(), path);
 }
 
+namespace {
+
+// A NaN or infinite coefficient would be read back as an error at best and
+// reach the samples at worst: refuse to write it.
+void check_finite(const std::array<AxisFit, 3>& fits, const char* what) {
+  for (int i = 0; i < 3; ++i) {
+    bool ok = fits[i].covariance.allFinite();
+    for (const double c : fits[i].c) ok = ok && std::isfinite(c);
+    if (!ok)
+      throw std::invalid_argument(std::string("calibration: ") + what + "." + kAxes[i] +
+                                  " has a non-finite coefficient or covariance: not written");
+  }
+}
+
+}  // namespace
+
 void write_calibration(const ImuCalibration& cal, std::ostream& out) {
+  check_finite(cal.accel, "paper.accel");
+  check_finite(cal.gyro, "paper.gyro");
+  check_finite(cal.accel_mfr, "manufacturer.accel");
+  check_finite(cal.gyro_mfr, "manufacturer.gyro");
+  if (!cal.accel_thermal.c.allFinite() || !cal.gyro_thermal.c.allFinite())
+    throw std::invalid_argument("calibration: non-finite thermal coefficient: not written");
   out << std::setprecision(17);
   out << "# navd IMU calibration (docs/calibration.md)\nformat = " << kFormat
       << "\nserial = " << cal.serial << "\ndevice_model = " << quoted(cal.device_model)
@@ -368,9 +398,11 @@ void write_calibration(const ImuCalibration& cal, std::ostream& out) {
 }
 
 void write_calibration_file(const ImuCalibration& cal, const std::string& path) {
+  std::ostringstream text;  // first, so that a refused calibration leaves the file alone
+  write_calibration(cal, text);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  write_calibration(cal, out);
+  out << text.str();
   out.flush();
   if (!out) throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
 }

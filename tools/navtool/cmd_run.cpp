@@ -12,13 +12,14 @@
 #include "runtime/nis_log.h"
 #include "runtime/run_inputs.h"
 #include "runtime/solution_csv.h"
+#include "tools/cal/mag_cal_file.h"
 #include "tools/navtool/commands.h"
 
 namespace navd::tool {
 namespace {
 
 struct RunArgs {
-  std::string config, imu, gps, mag, log, out, format = "csv";
+  std::string config, imu, gps, mag, log, out, mag_cal, format = "csv";
   double until_s = std::numeric_limits<double>::infinity();
 };
 
@@ -64,6 +65,11 @@ int run(const RunArgs& a) {
                    : !a.log.empty()  ? runtime::config_from_log(a.log)
                                      : throw CLI::ValidationError("--config", "is required without --log");
   const runtime::RunInputs in = a.log.empty() ? read_files(a) : read_log(a, cfg);
+  if (!a.mag_cal.empty()) {
+    const cal::MagCalibration m = cal::read_mag_calibration(a.mag_cal);
+    cfg.filter.mag.hard_iron_nT = m.hard_iron_nT;
+    cfg.filter.mag.soft_iron = m.soft_iron;
+  }
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off) {
     if (in.mag.empty())
@@ -96,6 +102,7 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   sub->add_option("--imu", a->imu, "imu.csv (or the KF-GINS IMU file)");
   sub->add_option("--gps", a->gps, "gps.csv (or the KF-GINS GNSS file)");
   sub->add_option("--mag", a->mag, "mag.csv");
+  sub->add_option("--mag-cal", a->mag_cal, "magnetometer calibration of navtool cal mag: replaces [mag] hard_iron_nT and soft_iron");
   sub->add_option("--log", a->log, "raw.navlog: decode the recording instead of CSV files");
   sub->add_option("--out", a->out, "solution.csv to write")->required();
   sub->add_option("--format", a->format, "input format: csv or kf-gins");

@@ -7,6 +7,7 @@
 
 #include "drivers/gps/gps_epoch.h"
 #include "tools/navtool/commands.h"
+#include "tools/sim/cal_sim.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/sim_writer.h"
 #include "tools/sim/simulator.h"
@@ -23,6 +24,10 @@ struct Opts {
 };
 
 int do_sim(const Opts& o) {
+  if (navd::sim::is_calibration_scenario(o.scenario)) {
+    std::cout << navd::sim::simulate_calibration(o.scenario, o.seed, o.out) << "\n";
+    return 0;
+  }
   navd::sim::Scenario sc = navd::sim::load_scenario(o.scenario);
   if (o.perfect) sc.perfect = true;
   if (!o.gps_protocol.empty()) sc.raw.gps_protocol = navd::drv::gps::parse_protocol(o.gps_protocol.c_str());
@@ -40,6 +45,7 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   std::string names;
   for (const auto& n : navd::sim::builtin_scenario_names())
     names += (names.empty() ? "" : ", ") + n;
+  for (const auto& n : navd::sim::calibration_scenario_names()) names += ", " + n;
   sub->add_option("--scenario", opts->scenario,
                   "built-in scenario (" + names + ") or a scenario TOML file")
       ->required();
