@@ -4,3 +4,5 @@ navd_add_test(test_cal LABEL unit
   LIBS navcal navsim)
 add_dependencies(test_cal navtool)
 # The paper's end to end check: a 600 s drive run twice through navtool.
+navd_add_test(test_cal_end_to_end LABEL accuracy SOURCES cal_fixtures.cpp end_to_end_test.cpp LIBS navcal navsim navpost)
+add_dependencies(test_cal_end_to_end navtool)

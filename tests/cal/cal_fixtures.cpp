@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <map>
 
+#include "core/units.h"
+#include "filter/fuse_mag.h"
+#include "filter/rotation.h"
+#include "runtime/magnetic_setup.h"
 #include "tools/sim/cal_sim.h"
 
 namespace navd::test {
@@ -45,6 +49,24 @@ std::vector<Eigen::Vector3d> columns3(const cal::CalCsv& in, const std::string& 
   std::vector<Eigen::Vector3d> v(a.size());
   for (std::size_t k = 0; k < v.size(); ++k) v[k] = {a[k], b[k], c[k]};
   return v;
+}
+
+HeadingError compass_error(const cal::CalCsv& in, const std::vector<Eigen::Vector3d>& B) {
+  const Eigen::Vector3d ref = runtime::load_magnetic_model("wmm2025").field_n_nT(
+      sim::calibration_site(), sim::calibration_decimal_year());
+  const std::vector<double> r = in.numbers("roll_deg"), p = in.numbers("pitch_deg"),
+                            h = in.numbers("heading_deg");
+  HeadingError e;
+  double s = 0.0;
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    const double err =
+        wrap_pi(magnetic_heading_rad(B[k], r[k] * kDegToRad, p[k] * kDegToRad, ref) - h[k] * kDegToRad) *
+        kRadToDeg;
+    s += err * err;
+    e.max_deg = std::max(e.max_deg, std::abs(err));
+  }
+  e.rms_deg = std::sqrt(s / static_cast<double>(B.size()));
+  return e;
 }
 
 double rms_error(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {

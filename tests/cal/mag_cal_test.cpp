@@ -6,8 +6,6 @@
 #include <gtest/gtest.h>
 
 #include "core/units.h"
-#include "filter/fuse_mag.h"
-#include "filter/rotation.h"
 #include "runtime/magnetic_setup.h"
 #include "tests/cal/cal_fixtures.h"
 #include "tools/cal/mag_fit.h"
@@ -31,19 +29,6 @@ double angle_rms_deg(const std::vector<Eigen::Vector3d>& a, const std::vector<Ei
     s += ang * ang;
   }
   return std::sqrt(s / static_cast<double>(a.size())) * kRadToDeg;
-}
-
-double heading_rms_deg(const cal::CalCsv& in, const std::vector<Eigen::Vector3d>& B) {
-  const Eigen::Vector3d ref = reference_field();
-  const std::vector<double> r = in.numbers("roll_deg"), p = in.numbers("pitch_deg"),
-                            h = in.numbers("heading_deg");
-  double s = 0.0;
-  for (std::size_t k = 0; k < B.size(); ++k) {
-    const double e =
-        wrap_pi(magnetic_heading_rad(B[k], r[k] * kDegToRad, p[k] * kDegToRad, ref) - h[k] * kDegToRad);
-    s += e * e;
-  }
-  return std::sqrt(s / static_cast<double>(B.size())) * kRadToDeg;
 }
 
 TEST(MagCal, ThreeDRotationsRecoverTheDistortionWithinThreeStandardErrors) {
@@ -101,12 +86,13 @@ TEST(MagCal, CarInCirclesHoldsTheVerticalScaleAndFixesTheHeading) {
       navtool("cal apply --cal " + d + "/mag.toml --in " + s + "/mag_check.csv --out " + d + "/c.csv");
   ASSERT_EQ(ap.status, 0) << ap.output;
   const cal::CalCsv raw(s + "/mag_check.csv", {}), out(d + "/c.csv", {});
-  const double before = heading_rms_deg(raw, columns3(raw, "mag_x_nT", "mag_y_nT", "mag_z_nT"));
-  const double after = heading_rms_deg(out, columns3(out, "mag_x_nT", "mag_y_nT", "mag_z_nT"));
-  std::cout << "tilt-compensated heading error RMS on another drive: " << before << " deg raw, " << after
+  const HeadingError before = compass_error(raw, columns3(raw, "mag_x_nT", "mag_y_nT", "mag_z_nT"));
+  const HeadingError after = compass_error(out, columns3(out, "mag_x_nT", "mag_y_nT", "mag_z_nT"));
+  std::cout << "tilt-compensated heading error on another drive (RMS / max): " << before.rms_deg << " / "
+            << before.max_deg << " deg raw, " << after.rms_deg << " / " << after.max_deg
             << " deg calibrated\n";
-  EXPECT_GT(before, 5.0);
-  EXPECT_LT(after, 0.5);
+  EXPECT_GT(before.max_deg, 8.0);
+  EXPECT_LT(after.rms_deg, 0.5);
 }
 
 }  // namespace
