@@ -3,10 +3,11 @@
 # navmon: the view and listener of `navtool mon`.
 # navreplay: `navtool replay`, a recording played onto ptys, Modbus servers
 # and CAN (hardware in the loop).
+# navallan: the Allan analysis behind `navtool allan`.
 # navtool: the command, one file per subcommand in tools/navtool/.
 file(GLOB NAVSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(navsim STATIC ${NAVSIM_SOURCES})
-target_link_libraries(navsim PUBLIC navfilter navio navconfig navruntime)
+target_link_libraries(navsim PUBLIC navfilter navio navconfig navruntime nlohmann_json::nlohmann_json)
 file(GLOB NAVSIM_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/scenarios/*.toml)
 target_compile_definitions(navsim PRIVATE NAVSIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/sim/scenarios")
 set_source_files_properties(sim/builtin_scenarios.cpp PROPERTIES OBJECT_DEPENDS "${NAVSIM_SCENARIOS}")
@@ -14,6 +15,10 @@ set_source_files_properties(sim/builtin_scenarios.cpp PROPERTIES OBJECT_DEPENDS 
 file(GLOB NAVPOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.cpp)
 add_library(navpost STATIC ${NAVPOST_SOURCES})
 target_link_libraries(navpost PUBLIC navfilter navio)
+
+file(GLOB NAVALLAN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/allan/*.cpp)
+add_library(navallan STATIC ${NAVALLAN_SOURCES})
+target_link_libraries(navallan PUBLIC navio navpost)
 
 file(GLOB NAVMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mon/*.cpp)
 add_library(navmon STATIC ${NAVMON_SOURCES})
@@ -25,5 +30,5 @@ target_link_libraries(navreplay PUBLIC navruntime navtransport)
 
 file(GLOB NAVTOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/navtool/*.cpp)
 add_executable(navtool ${NAVTOOL_SOURCES})
-target_link_libraries(navtool PRIVATE navsim navpost navreplay navmon navruntime navdrivers CLI11::CLI11)
+target_link_libraries(navtool PRIVATE navsim navpost navallan navreplay navmon navruntime navdrivers CLI11::CLI11)
 install(TARGETS navtool DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,3 +1,3 @@
 navd_add_test(test_sim LABEL unit
-  SOURCES trajectory_test.cpp scenario_test.cpp sensor_test.cpp simulation_test.cpp
+  SOURCES trajectory_test.cpp scenario_test.cpp sensor_test.cpp simulation_test.cpp rough_test.cpp
   LIBS navsim)

@@ -29,7 +29,7 @@ TEST(Scenario, BuiltinsLoad) {
     EXPECT_FALSE(s.motion.segments.empty()) << name;
     EXPECT_NEAR(s.motion.origin.lat_rad, 52.0 * kDegToRad, 1e-12) << name;
   }
-  EXPECT_EQ(builtin_scenario_names().size(), 3u);
+  EXPECT_EQ(builtin_scenario_names().size(), 6u);
 }
 
 TEST(Scenario, ThermalDrivesTheVanMotionWhileWarmingUp) {

@@ -20,11 +20,15 @@ struct Opts {
   double duration_s = 0.0;
   bool perfect = false;
   std::string gps_protocol;
+  std::string trajectory, imu_timing, imu_data;
 };
 
 int do_sim(const Opts& o) {
   navd::sim::Scenario sc = navd::sim::load_scenario(o.scenario);
   if (o.perfect) sc.perfect = true;
+  if (!o.trajectory.empty()) navd::sim::use_trajectory(sc, o.trajectory);
+  if (!o.imu_timing.empty()) sc.mems.timing = navd::sim::parse_sample_timing(o.imu_timing);
+  if (!o.imu_data.empty()) sc.mems.increments = o.imu_data == "increment";
   if (!o.gps_protocol.empty()) sc.raw.gps_protocol = navd::drv::gps::parse_protocol(o.gps_protocol.c_str());
   const navd::sim::Simulation sim = navd::sim::simulate(sc, o.seed, o.duration_s);
   navd::sim::write_simulation(sim, o.out);
@@ -52,5 +56,15 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   sub->add_option("--gps-protocol", opts->gps_protocol,
                   "the receiver's protocol in raw.navlog (default: the scenario's [raw])")
       ->check(CLI::IsMember({"nmea", "ubx", "novatel"}));
+  sub->add_option("--trajectory", opts->trajectory,
+                  "drive the scenario's sensors along the motion of this built-in scenario or "
+                  "file (e.g. urban)");
+  sub->add_option("--imu-timing", opts->imu_timing,
+                  "what an IMU sample is: the value at its stamp, or the mean over the interval "
+                  "before or after it (default: the scenario's [imu] sample_timing)")
+      ->check(CLI::IsMember({"instant", "mean_before", "mean_after"}));
+  sub->add_option("--imu-data", opts->imu_data,
+                  "rates or increments in imu.csv (default: the scenario's [imu] data)")
+      ->check(CLI::IsMember({"rate", "increment"}));
   navd::tool::set_action(sub, [opts] { return do_sim(*opts); });
 });

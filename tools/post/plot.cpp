@@ -1,50 +1,15 @@
 #include "tools/post/plot.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "tools/post/gnuplot.h"
+
 namespace navd::post {
 namespace {
-// A temporary file removed when this goes out of scope.
-class TempFile {
- public:
-  explicit TempFile(const char* suffix) {
-    std::string templ = (std::filesystem::temp_directory_path() / "navtool-eval-XXXXXX").string();
-    templ += suffix;
-    const int fd = mkstemps(templ.data(), static_cast<int>(std::char_traits<char>::length(suffix)));
-    if (fd < 0) throw std::runtime_error("cannot create a temporary file in " + templ);
-    ::close(fd);
-    path_ = templ;
-  }
-  ~TempFile() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-// A string literal for gnuplot: single quotes, a quote doubled.
-std::string gp_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
-
-// A word for /bin/sh: single quotes, a quote closed, escaped and reopened.
-std::string sh_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // At most this many buckets of epochs are drawn: a panel is ~600 pixels wide,
 // and gnuplot's cairo terminal takes seconds per 10^5 points.
 constexpr std::size_t kMaxBuckets = 2000;
@@ -83,13 +48,7 @@ std::string script(const EvalResult& r, const std::string& data, const std::stri
                                    "v north (m/s)", "v east (m/s)", "v down (m/s)",
                                    "roll (deg)",   "pitch (deg)",   "heading (deg)"};
   std::ostringstream s;
-  s << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-       "  set terminal pngcairo size 1800,1200 font ',10'\n"
-       "} else {\n"
-       "  set terminal png size 1800,1200\n"
-       "}\n"
-    << "set output " << gp_quote(png) << "\n"
-    << "set multiplot layout 3,3 title 'solution - truth"
+  s << png_terminal(1800, 1200, png) << "set multiplot layout 3,3 title 'solution - truth"
     << (r.has_sigma ? " with +-3 sigma" : "") << "'\n"
     << "set grid\nset key top right\nset xlabel 't (s)'\n";
   for (int c = 0; c < 9; ++c) {
@@ -108,18 +67,9 @@ std::string script(const EvalResult& r, const std::string& data, const std::stri
 }  // namespace
 
 void plot_errors(const EvalResult& result, const std::string& png_path) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    throw std::runtime_error("--plot needs gnuplot, which is not installed (Debian: gnuplot-nox)");
-  }
-  const TempFile data(".dat"), gp(".gp"), log(".log");
+  const TempFile data(".dat");
   write_data(result, data.path());
-  std::ofstream(gp.path()) << script(result, data.path(), png_path);
-  const std::string cmd = "gnuplot " + sh_quote(gp.path()) + " >" + sh_quote(log.path()) + " 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    std::ifstream in(log.path());
-    const std::string msg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    throw std::runtime_error("gnuplot failed writing " + png_path + ":\n" + msg);
-  }
+  run_gnuplot(script(result, data.path(), png_path), png_path);
 }
 
 }  // namespace navd::post

@@ -21,6 +21,9 @@
 NAVSIM_EMBED(navsim_scenario_van, "van.toml");
 NAVSIM_EMBED(navsim_scenario_static, "static.toml");
 NAVSIM_EMBED(navsim_scenario_thermal, "thermal.toml");
+NAVSIM_EMBED(navsim_scenario_car_mems, "car-mems.toml");
+NAVSIM_EMBED(navsim_scenario_urban, "urban.toml");
+NAVSIM_EMBED(navsim_scenario_mems_static, "mems-static.toml");
 
 namespace navd::sim {
 namespace {
@@ -34,6 +37,9 @@ const std::vector<BuiltinScenario>& builtin_scenarios() {
       {"van", span(navsim_scenario_van, navsim_scenario_van_end)},
       {"static", span(navsim_scenario_static, navsim_scenario_static_end)},
       {"thermal", span(navsim_scenario_thermal, navsim_scenario_thermal_end)},
+      {"car-mems", span(navsim_scenario_car_mems, navsim_scenario_car_mems_end)},
+      {"urban", span(navsim_scenario_urban, navsim_scenario_urban_end)},
+      {"mems-static", span(navsim_scenario_mems_static, navsim_scenario_mems_static_end)},
   };
   return all;
 }

@@ -5,12 +5,16 @@
 // velocity noise, the configured fix code, and arrival time t_rx = t + latency.
 // The sigma columns report the configured sigmas (also in error-free mode,
 // where no noise is added, so that a filter can still weight the fixes).
+// A real receiver (ReceiverLevels, receiver_events.h) instead takes the fix
+// state, its true and reported sigmas and the multipath jumps from the
+// run's drawn events, and reports sigmas it does not achieve.
 #pragma once
 
 #include <cstdint>
 
 #include "core/samples.h"
 #include "tools/sim/random.h"
+#include "tools/sim/receiver_events.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/trajectory.h"
 
@@ -18,7 +22,10 @@ namespace navd::sim {
 
 class GpsModel {
  public:
-  GpsModel(const GpsLevels& levels, bool perfect, std::uint64_t seed);
+  /// events: the drawn receiver history (nullptr: the plain receiver above);
+  /// it must outlive the model.
+  GpsModel(const GpsLevels& levels, bool perfect, std::uint64_t seed,
+           const ReceiverLevels& receiver = {}, const ReceiverEvents* events = nullptr);
 
   GpsSample sample(const TruthState& truth);
 
@@ -26,6 +33,8 @@ class GpsModel {
   GpsLevels levels_;
   bool noise_;
   Normal normal_;
+  ReceiverLevels receiver_;
+  const ReceiverEvents* events_;
 };
 
 }  // namespace navd::sim

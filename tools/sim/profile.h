@@ -15,10 +15,14 @@ double smoothstep7(double x);
 /// Integral of smoothstep7 from 0 to x.
 double smoothstep7_integral(double x);
 
-/// Value and first time derivative of a channel.
+/// Derivative of smoothstep7: 140 x^3 (1 - x)^3.
+double smoothstep7_derivative(double x);
+
+/// Value and first and second time derivatives of a channel.
 struct ProfileValue {
   double value = 0.0;
   double rate = 0.0;
+  double accel = 0.0;
 };
 
 /// One piece of a channel over [0, duration_s] (local time).
@@ -28,7 +32,7 @@ struct ProfilePiece {
   double ramp_s = 0.0;  // rise/fall time of the rate, 0 < ramp_s <= duration_s / 2
   double duration_s = 0.0;
 
-  /// Value and rate at local time tau in [0, duration_s] (clamped).
+  /// Value, rate and its derivative at local time tau in [0, duration_s] (clamped).
   ProfileValue at(double tau) const;
 };
 

@@ -1,4 +1,4 @@
-// Seeded normal draws. Each sensor model draws from its own stream (seed,
+// Seeded normal (and uniform) draws. Each sensor model draws from its own stream (seed,
 // stream id), so that changing one sensor's settings leaves the noise of the
 // others unchanged; the same seed gives the same draws on the same standard
 // library.
@@ -23,6 +23,11 @@ class Normal {
   double operator()(double sigma) { return sigma == 0.0 ? 0.0 : sigma * unit_(engine_); }
 
   Eigen::Vector3d vector3(double sigma) { return {(*this)(sigma), (*this)(sigma), (*this)(sigma)}; }
+
+  /// One draw uniform in [lo, hi) from the same engine (none when lo == hi).
+  double uniform(double lo, double hi) {
+    return lo == hi ? lo : std::uniform_real_distribution<double>(lo, hi)(engine_);
+  }
 
  private:
   std::mt19937_64 engine_;

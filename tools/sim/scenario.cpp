@@ -77,6 +77,25 @@ class TableReader {
     return as_vector3(n, key);
   }
 
+  /// [lo, hi] with 0 <= lo <= hi.
+  std::array<double, 2> range2(const std::string& key, const std::array<double, 2>& def) {
+    const toml::node* n = get(key);
+    if (!n) return def;
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 2 || !a->get(0)->is_number() || !a->get(1)->is_number())
+      fail(n, key, "expected [low, high]");
+    const std::array<double, 2> v{a->get(0)->value<double>().value(), a->get(1)->value<double>().value()};
+    if (!(v[0] >= 0.0 && v[1] >= v[0])) fail(n, key, "needs 0 <= low <= high");
+    return v;
+  }
+
+  /// Three non-negative numbers (one per RTK fixed, float, single).
+  std::array<double, 3> triple(const std::string& key, const std::array<double, 3>& def) {
+    const Eigen::Vector3d v = vector3(key, Eigen::Vector3d(def[0], def[1], def[2]));
+    if ((v.array() < 0.0).any()) fail(t_.get(key), key, "must not be negative");
+    return {v(0), v(1), v(2)};
+  }
+
   Eigen::Matrix3d matrix3(const std::string& key, const Eigen::Matrix3d& def) {
     const toml::node* n = get(key);
     if (!n) return def;
@@ -149,7 +168,68 @@ void read_site(TableReader r, Scenario& s) {
   r.finish();
 }
 
-void read_imu(TableReader r, const std::string& source, ImuLevels& m, TemperatureLevels& tl) {
+void read_mems(TableReader& r, MemsLevels& m) {
+  const std::string model = r.string("bias_instability_model", m.flicker_bias ? "flicker" : "gauss_markov");
+  if (model != "flicker" && model != "gauss_markov")
+    r.fail(nullptr, "bias_instability_model", "must be gauss_markov or flicker");
+  m.flicker_bias = model == "flicker";
+  constexpr double kDegPerSPerG = kDegToRad / kG0_mps2;
+  m.gyro_g_sensitivity_radps_per_mps2 =
+      r.non_negative("gyro_g_sensitivity_deg_per_s_per_g", m.gyro_g_sensitivity_radps_per_mps2 / kDegPerSPerG) *
+      kDegPerSPerG;
+  m.mount_sigma_rad = r.non_negative("mount_sigma_deg", m.mount_sigma_rad / kDegToRad) * kDegToRad;
+  m.time_offset_max_s = r.non_negative("time_offset_max_s", m.time_offset_max_s);
+  m.jitter_s = r.non_negative("jitter_s", m.jitter_s);
+  m.drop_probability = r.non_negative("drop_probability", m.drop_probability);
+  if (m.drop_probability >= 0.5) r.fail(nullptr, "drop_probability", "must be below 0.5");
+  const std::string data = r.string("data", m.increments ? "increment" : "rate");
+  if (data != "rate" && data != "increment") r.fail(nullptr, "data", "must be rate or increment");
+  m.increments = data == "increment";
+  try {
+    m.timing = parse_sample_timing(r.string("sample_timing", to_string(m.timing)));
+  } catch (const std::invalid_argument&) {
+    r.fail(nullptr, "sample_timing", "must be instant, mean_before or mean_after");
+  }
+}
+
+void read_vibration(TableReader r, VibrationLevels& v) {
+  constexpr double kDegPerSqrtH = kDegToRad / 60.0;
+  v.engine_hz = r.range2("engine_hz", v.engine_hz);
+  v.engine_gyro_rad_per_sqrts = r.non_negative("engine_gyro_deg_per_sqrt_h", v.engine_gyro_rad_per_sqrts / kDegPerSqrtH) * kDegPerSqrtH;
+  v.engine_accel_mps_per_sqrts = r.non_negative("engine_accel_mps_per_sqrt_h", v.engine_accel_mps_per_sqrts * 60.0) / 60.0;
+  v.road_gyro_rad_per_sqrts = r.non_negative("road_gyro_deg_per_sqrt_h", v.road_gyro_rad_per_sqrts / kDegPerSqrtH) * kDegPerSqrtH;
+  v.road_accel_mps_per_sqrts = r.non_negative("road_accel_mps_per_sqrt_h", v.road_accel_mps_per_sqrts * 60.0) / 60.0;
+  v.road_ref_speed_mps = r.positive("road_ref_speed_mps", v.road_ref_speed_mps);
+  if ((v.engine_gyro_rad_per_sqrts > 0.0 || v.engine_accel_mps_per_sqrts > 0.0) && !(v.engine_hz[0] > 0.0))
+    r.fail(nullptr, "engine_hz", "must be given (and positive) with an engine level");
+  r.finish();
+}
+
+void read_vehicle(TableReader r, VehicleLevels& v) {
+  v.sideslip_rad_per_mps2 = r.number("sideslip_deg_per_mps2", v.sideslip_rad_per_mps2 / kDegToRad) * kDegToRad;
+  v.roll_rad_per_mps2 = r.number("roll_deg_per_mps2", v.roll_rad_per_mps2 / kDegToRad) * kDegToRad;
+  v.pitch_rad_per_mps2 = r.number("pitch_deg_per_mps2", v.pitch_rad_per_mps2 / kDegToRad) * kDegToRad;
+  r.finish();
+}
+
+void read_user_config(TableReader r, UserConfigLevels& c) {
+  constexpr double kDegPerSqrtH = kDegToRad / 60.0, kDegPerH = kDegToRad / 3600.0;
+  c.present = true;
+  c.gyro_arw_rad_per_sqrts = r.positive("gyro_arw_deg_per_sqrt_h", 0.3) * kDegPerSqrtH;
+  c.accel_vrw_mps_per_sqrts = r.positive("accel_vrw_mps_per_sqrt_h", 0.06) / 60.0;
+  c.gyro_bias_sigma_radps = r.positive("gyro_bias_sigma_deg_per_h", 1800.0) * kDegPerH;
+  c.accel_bias_sigma_mps2 = r.positive("accel_bias_sigma_mg", 20.0) * kMilliG_mps2;
+  // Random walks: deg/h/sqrt(h) and mg/sqrt(h).
+  c.gyro_bias_process = r.positive("gyro_bias_process_deg_per_h", 10.0) * kDegPerH / 60.0;
+  c.accel_bias_process = r.positive("accel_bias_process_mg", 0.1) * kMilliG_mps2 / 60.0;
+  c.scale_sigma = r.non_negative("scale_sigma_ppm", 0.0) * 1e-6;
+  c.misalign_sigma = r.non_negative("misalign_sigma_urad", 0.0) * 1e-6;
+  c.lever_arm_error_m = r.non_negative("lever_arm_error_m", 0.0);
+  r.finish();
+}
+
+void read_imu(TableReader r, const std::string& source, ImuLevels& m, TemperatureLevels& tl,
+              MemsLevels& ms, VibrationLevels& v) {
   constexpr double kDegPerH = kDegToRad / 3600.0;
   m.rate_hz = r.positive("rate_hz", m.rate_hz);
   m.gyro_bias_radps =
@@ -171,6 +251,8 @@ void read_imu(TableReader r, const std::string& source, ImuLevels& m, Temperatur
   m.accel_nonorth_sigma = r.non_negative("accel_nonorth_urad", m.accel_nonorth_sigma * 1e6) * 1e-6;
   m.gyro_scale_sigma = r.non_negative("gyro_scale_ppm", m.gyro_scale_sigma * 1e6) * 1e-6;
   m.gyro_misalign_sigma = r.non_negative("gyro_misalign_urad", m.gyro_misalign_sigma * 1e6) * 1e-6;
+  read_mems(r, ms);
+  if (const toml::table* t = r.table("vibration")) read_vibration(TableReader(*t, "imu.vibration.", source), v);
   if (const toml::table* t = r.table("temperature")) {
     TableReader tr(*t, "imu.temperature.", source);
     tl.initial_C = tr.number("initial_C", tl.initial_C);
@@ -184,7 +266,32 @@ void read_imu(TableReader r, const std::string& source, ImuLevels& m, Temperatur
   r.finish();
 }
 
-void read_gps(TableReader r, GpsLevels& g) {
+void read_receiver(TableReader& r, const std::string& source, ReceiverLevels& x) {
+  x.rate_choices_hz = r.range2("rate_choices_hz", x.rate_choices_hz);
+  x.sigma_spread = r.non_negative("sigma_spread", x.sigma_spread);
+  if (x.sigma_spread >= 1.0) r.fail(nullptr, "sigma_spread", "must be below 1");
+  x.reported_velocity_mps = r.non_negative("reported_sigma_velocity_mps", x.reported_velocity_mps);
+  x.multipath_per_h = r.non_negative("multipath_per_h", x.multipath_per_h);
+  x.multipath_m = r.range2("multipath_m", x.multipath_m);
+  if (!(x.multipath_m[0] > 0.0)) r.fail(nullptr, "multipath_m", "must be positive (log-uniform sizes)");
+  x.multipath_s = r.range2("multipath_s", x.multipath_s);
+  x.outages_per_h = r.non_negative("outages_per_h", x.outages_per_h);
+  x.outage_s = r.range2("outage_s", x.outage_s);
+  if (const toml::table* t = r.table("rtk")) {
+    TableReader tr(*t, "gps.rtk.", source);
+    x.fix_switching = true;
+    x.mean_duration_s = tr.triple("mean_duration_s", x.mean_duration_s);
+    for (const double d : x.mean_duration_s)
+      if (!(d > 0.0)) tr.fail(nullptr, "mean_duration_s", "must be positive");
+    x.sigma_horizontal_m = tr.triple("sigma_horizontal_m", x.sigma_horizontal_m);
+    x.reported_horizontal_m = tr.triple("reported_horizontal_m", x.reported_horizontal_m);
+    for (const double d : x.reported_horizontal_m)
+      if (!(d > 0.0)) tr.fail(nullptr, "reported_horizontal_m", "must be positive");
+    tr.finish();
+  }
+}
+
+void read_gps(TableReader r, const std::string& source, GpsLevels& g, ReceiverLevels& x) {
   g.rate_hz = r.positive("rate_hz", g.rate_hz);
   g.lever_arm_b_m = r.vector3("lever_arm_b_m", g.lever_arm_b_m);
   g.sigma_horizontal_m = r.non_negative("sigma_horizontal_m", g.sigma_horizontal_m);
@@ -195,10 +302,12 @@ void read_gps(TableReader r, GpsLevels& g) {
   const double fix = r.number("fix", g.fix);
   if (fix != 1 && fix != 2 && fix != 4 && fix != 5) r.fail(nullptr, "fix", "must be 1, 2, 4 or 5");
   g.fix = static_cast<int>(fix);
+  read_receiver(r, source, x);
   r.finish();
 }
 
 void read_mag(TableReader r, MagLevels& m) {
+  m.enabled = r.boolean("enabled", m.enabled);
   m.rate_hz = r.positive("rate_hz", m.rate_hz);
   const Eigen::Vector3d rpy =
       r.vector3("mag_to_body_rpy_deg", C_b_n_to_euler(m.C_m_b) / kDegToRad) * kDegToRad;
@@ -214,6 +323,7 @@ void read_mag(TableReader r, MagLevels& m) {
 }
 
 void read_raw(TableReader r, RawLevels& w) {
+  w.enabled = r.boolean("enabled", w.enabled);
   try {
     w.gps_protocol = drv::gps::parse_protocol(
         r.string("gps_protocol", drv::gps::protocol_name(w.gps_protocol)).c_str());
@@ -293,8 +403,11 @@ Scenario parse(std::string_view text, const std::string& source, bool allow_moti
   s.perfect = r.boolean("perfect", false);
   if (const toml::table* t = r.table("site")) read_site(TableReader(*t, "site.", source), s);
   if (const toml::table* t = r.table("imu"))
-    read_imu(TableReader(*t, "imu.", source), source, s.imu, s.temperature);
-  if (const toml::table* t = r.table("gps")) read_gps(TableReader(*t, "gps.", source), s.gps);
+    read_imu(TableReader(*t, "imu.", source), source, s.imu, s.temperature, s.mems, s.vibration);
+  if (const toml::table* t = r.table("gps"))
+    read_gps(TableReader(*t, "gps.", source), source, s.gps, s.receiver);
+  if (const toml::table* t = r.table("vehicle")) read_vehicle(TableReader(*t, "vehicle.", source), s.vehicle);
+  if (const toml::table* t = r.table("config")) read_user_config(TableReader(*t, "config.", source), s.user_config);
   if (const toml::table* t = r.table("mag")) read_mag(TableReader(*t, "mag.", source), s.mag);
   if (const toml::table* t = r.table("raw")) read_raw(TableReader(*t, "raw.", source), s.raw);
 
@@ -341,6 +454,13 @@ Scenario load_scenario(const std::string& name_or_path) {
   std::ostringstream text;
   text << in.rdbuf();
   return parse_scenario(text.str(), name_or_path);
+}
+
+void use_trajectory(Scenario& scenario, const std::string& name_or_path) {
+  const Scenario other = load_scenario(name_or_path);
+  scenario.motion.segments = other.motion.segments;
+  scenario.motion.initial_yaw_rad = other.motion.initial_yaw_rad;
+  scenario.duration_s = other.duration_s;
 }
 
 std::vector<std::string> builtin_scenario_names() {

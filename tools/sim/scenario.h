@@ -14,6 +14,7 @@
 #include "drivers/gps/gps_epoch.h"
 #include "drivers/mag/mag_config.h"
 #include "filter/earth.h"
+#include "tools/sim/rough_levels.h"
 
 namespace navd::sim {
 
@@ -81,6 +82,7 @@ struct GpsLevels {
 };
 
 struct MagLevels {
+  bool enabled = true;  // false: no magnetometer (mag.csv has no rows, [mag] mode off)
   double rate_hz = 50.0;
   Eigen::Matrix3d C_m_b = Eigen::Matrix3d::Identity();
   Eigen::Vector3d hard_iron_nT{3000.0, -2000.0, 500.0};
@@ -96,6 +98,7 @@ struct MagLevels {
 /// How the simulated devices put their data on their transports: the raw
 /// recording DIR/raw.navlog (docs/simulator.md).
 struct RawLevels {
+  bool enabled = true;  // false: no raw.navlog nor calibration.toml
   drv::gps::GpsProtocol gps_protocol = drv::gps::GpsProtocol::Novatel;  // nmea, ubx, novatel
   bool imu_can = false;  // the ADC card on CAN instead of Modbus
   drv::MagTransport mag_frames = drv::MagTransport::Serial;
@@ -115,6 +118,12 @@ struct Scenario {
   GpsLevels gps;
   MagLevels mag;
   RawLevels raw;
+  // Rough sensors and vehicle (rough_levels.h): all off unless set.
+  MemsLevels mems;
+  VibrationLevels vibration;
+  VehicleLevels vehicle;
+  ReceiverLevels receiver;
+  UserConfigLevels user_config;
 };
 
 /// Parses scenario TOML text; `source` names it in errors. Throws
@@ -125,6 +134,10 @@ Scenario parse_scenario(std::string_view text, const std::string& source);
 /// A built-in scenario by name ("van", "static", "thermal") or, when `name`
 /// is not one, the scenario file at that path.
 Scenario load_scenario(const std::string& name_or_path);
+
+/// Replaces the scenario's motion (segments and initial yaw) by that of the
+/// built-in scenario or scenario file `name_or_path` (navtool sim --trajectory).
+void use_trajectory(Scenario& scenario, const std::string& name_or_path);
 
 /// Names of the built-in scenarios.
 std::vector<std::string> builtin_scenario_names();

@@ -15,6 +15,7 @@
 #include "io/nav_csv.h"
 #include "io/nav_table.h"
 #include "tools/sim/raw_writer.h"
+#include "tools/sim/sim_metadata.h"
 #include "tools/sim/sim_devices.h"
 
 namespace navd::sim {
@@ -35,6 +36,23 @@ void write_sensor_truth(const std::string& path, const std::vector<SensorTruth>&
     out.write_row(row);
   }
   out.close();
+}
+
+// The [imu] sample timing as a comment line under [imu] until navd's config
+// has the key (issue 10, filter side): "instant" is the filter's default.
+std::string with_sample_timing(std::string toml, const Scenario& sc) {
+  if (sc.mems.timing == SampleTiming::Instant) return toml;
+  const std::size_t at = toml.find("[imu]\n");
+  const std::string line = std::string("# sample_timing = \"") + to_string(sc.mems.timing) +
+                           "\"  # the simulated convention (docs/simulator.md)\n";
+  return at == std::string::npos ? line + toml : toml.insert(at + 6, line);
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": cannot write the file");
 }
 
 }  // namespace
@@ -82,19 +100,19 @@ void write_simulation(const Simulation& sim, const std::string& dir) {
   };
   io::write_imu_csv(path("imu.csv"), sim.imu, comment);
   io::write_gps_csv(path("gps.csv"), sim.gps, comment);
-  io::write_mag_csv(path("mag.csv"), sim.mag, comment);
+  if (!sim.mag.empty()) io::write_mag_csv(path("mag.csv"), sim.mag, comment);
   io::write_table_csv(path("truth.csv"), truth_table(sim.truth), comment + ": true IMU-centre trajectory");
   write_sensor_truth(path("truth_sensors.csv"), sim.sensor_truth, comment + ": true sensor errors");
 
   drv::write_calibration_file(sim.imu_calibration, path(kCalibrationFile));
-  write_raw_navlog(sim, path("raw.navlog"));
+  if (sim.scenario.raw.enabled) write_raw_navlog(sim, path("raw.navlog"));
+  write_text(path("truth_params.json"), truth_params_json(sim));
 
-  const std::string toml_path = path("navd.toml");
-  std::ofstream toml(toml_path, std::ios::binary);
-  toml << "# " << comment << ": the filter configuration matching the simulated sensors\n"
-       << to_toml(sim.config);
-  toml.close();
-  if (!toml) throw std::runtime_error(toml_path + ": cannot write the file");
+  const char* what = sim.scenario.user_config.present
+                         ? ": the configuration a user writes from the datasheet and an Allan plot "
+                           "(the truth: truth_params.json)\n"
+                         : ": the filter configuration matching the simulated sensors\n";
+  write_text(path("navd.toml"), "# " + comment + what + with_sample_timing(to_toml(sim.config), sim.scenario));
 }
 
 }  // namespace navd::sim

@@ -9,6 +9,7 @@
 #include "runtime/magnetic_setup.h"
 #include "filter/rotation.h"
 #include "tools/sim/gps_model.h"
+#include "tools/sim/imu_clock.h"
 #include "tools/sim/imu_model.h"
 #include "tools/sim/mag_model.h"
 #include "tools/sim/sim_devices.h"
@@ -17,11 +18,36 @@
 namespace navd::sim {
 namespace {
 
+enum Stream : std::uint32_t { kMountStream = 9, kLeverArmStream = 10 };
+
 // A configured level, or the filter's default where the scenario has none
 // (a zero noise level would make the filter's covariance singular).
 double level_or(double level, double fallback) { return level > 0.0 ? level : fallback; }
 
-NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& mag) {
+// The navd.toml a user writes from the datasheet and an Allan plot
+// (scenario [config]): noise, biases and parameter states from there, the
+// lever arm as measured (off by the drawn error), the mounting unknown.
+void apply_user_config(const Scenario& sc, const DrawnParameters& d, NavdConfig& c) {
+  const UserConfigLevels& u = sc.user_config;
+  FilterConfig& f = c.filter;
+  ImuConfig& i = f.imu;
+  i.gyro_arw_rad_per_sqrts = u.gyro_arw_rad_per_sqrts;
+  i.accel_vrw_mps_per_sqrts = u.accel_vrw_mps_per_sqrts;
+  i.bias_process = BiasProcess::RandomWalk;
+  i.gyro_bias_sigma_radps = u.gyro_bias_sigma_radps;
+  i.accel_bias_sigma_mps2 = u.accel_bias_sigma_mps2;
+  i.gyro_bias_process = u.gyro_bias_process;
+  i.accel_bias_process = u.accel_bias_process;
+  f.states.accel_scale = f.states.gyro_scale = u.scale_sigma > 0.0;
+  f.states.accel_nonorth = f.states.gyro_misalign = u.misalign_sigma > 0.0;
+  i.accel_scale_sigma = i.gyro_scale_sigma = level_or(u.scale_sigma, i.accel_scale_sigma);
+  i.accel_nonorth_sigma = i.gyro_misalign_sigma = level_or(u.misalign_sigma, i.accel_nonorth_sigma);
+  f.gps.lever_arm_b_m = d.lever_arm_config_m;
+  f.constraints.zupt_sigma_mps = FilterConfig().constraints.zupt_sigma_mps;
+}
+
+NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& mag,
+                       const DrawnParameters& d) {
   NavdConfig c;
   c.source = "navtool sim --scenario " + sc.name;
   FilterConfig& f = c.filter;
@@ -50,12 +76,12 @@ NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& 
   i.temp_sensor_sigma_C = level_or(sc.temperature.sensor_sigma_C, i.temp_sensor_sigma_C);
   f.states.accel_temp = i.thermal.order > 0 && sc.temperature.warmup_C != 0.0;
 
-  f.gps.lever_arm_b_m = sc.gps.lever_arm_b_m;
+  f.gps.lever_arm_b_m = d.lever_arm_imu_m;
   f.filter.delay_horizon_s = std::max(f.filter.delay_horizon_s, sc.gps.latency_s + 0.1);
 
   // The simulated van stands perfectly still when it stops.
   f.constraints.zupt_sigma_mps = 1e-4;
-  f.mag.mode = MagMode::Vector;
+  f.mag.mode = sc.mag.enabled ? MagMode::Vector : MagMode::Off;
   f.mag.C_m_b = sc.mag.C_m_b;
   f.mag.soft_iron = mag.soft_iron();
   f.mag.hard_iron_nT = mag.hard_iron_nT();
@@ -68,23 +94,72 @@ NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& 
   f.mag.sigma_nT = level_or(std::hypot(sc.mag.noise_nT, correlated), f.mag.sigma_nT);
   f.mag_model_name = "wmm2025";
   f.decimal_year = sc.decimal_year;
+  if (sc.user_config.present) apply_user_config(sc, d, c);
   return c;
 }
 
-// Epoch k of a sensor at rate_hz, on the integer-nanosecond time base.
-std::int64_t epoch_ns(std::int64_t k, double rate_hz) {
-  return static_cast<std::int64_t>(std::llround(static_cast<double>(k) * 1e9 / rate_hz));
+// The IMU's mounting (IMU axes to vehicle axes, drawn roll, pitch, yaw) and
+// the lever arm in IMU axes and as the user's config has it.
+void draw_geometry(const Scenario& sc, std::uint64_t seed, DrawnParameters& d) {
+  const Eigen::Vector3d& l_v = sc.gps.lever_arm_b_m;
+  d.lever_arm_imu_m = l_v;
+  if (sc.mems.mount_sigma_rad > 0.0) {
+    Normal rng(seed, kMountStream);
+    const Eigen::Vector3d rpy = rng.vector3(sc.mems.mount_sigma_rad);
+    d.C_imu_vehicle = euler_to_C_b_n(rpy(0), rpy(1), rpy(2));
+    d.lever_arm_imu_m = d.C_imu_vehicle.transpose() * l_v;
+  }
+  d.lever_arm_config_m = d.lever_arm_imu_m;
+  if (sc.user_config.present) {
+    // The user measured the lever arm along the vehicle's axes, with an error.
+    Normal rng(seed, kLeverArmStream);
+    const Eigen::Vector3d dir = Eigen::Vector3d(rng(1.0), rng(1.0), rng(1.0)).normalized();
+    d.lever_arm_config_m = l_v + rng.uniform(0.0, sc.user_config.lever_arm_error_m) * dir;
+  }
 }
 
-template <class Model, class Sample>
+// The 4-point Gauss-Legendre rule on [-1, 1]: exact for the motion's
+// polynomial pieces up to degree 7 over one sample interval.
+constexpr double kGlX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                            0.8611363115940526};
+constexpr double kGlW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                            0.3478548451374538};
+
+// What the part senses for the sample of epoch e: at its instant, or the
+// mean over the interval before or after it (IMU axes: the body rotated by
+// the mounting).
+ImuInput imu_input(const Trajectory& traj, const ImuEpoch& e, const Scenario& sc,
+                   const Eigen::Matrix3d& C_i_v) {
+  const double T = 1.0 / sc.imu.rate_hz, t = e.t_true_s;
+  const auto at = [&](double ts) { return rotated(traj.at(ts), C_i_v); };
+  ImuInput in;
+  if (sc.mems.timing == SampleTiming::Instant) {
+    in = instant_input(at(t));
+  } else {
+    const double a = sc.mems.timing == SampleTiming::MeanBefore ? t - T : t;
+    in.t0_s = a;
+    in.t1_s = a + T;
+    for (int i = 0; i < 4; ++i) {
+      const TruthState st = at(a + 0.5 * T * (1.0 + kGlX[i]));
+      in.w_ib_b_radps += 0.5 * kGlW[i] * st.w_ib_b_radps();
+      in.f_b_mps2 += 0.5 * kGlW[i] * st.f_b_mps2();
+    }
+    in.speed_mps = traj.at(t).v_n0_mps.norm();
+  }
+  in.t_s = t;
+  in.stamp_ns = e.stamp_ns;
+  return in;
+}
+
+template <class Model, class Sample, class Frame>
 void sample_sensor(const Trajectory& traj, double rate_hz, double duration_s, Model& model,
-                   std::vector<Sample>& out) {
+                   std::vector<Sample>& out, Frame frame) {
   const std::int64_t end_ns = s_to_ns(duration_s);
   out.reserve(static_cast<std::size_t>(duration_s * rate_hz) + 1);
   for (std::int64_t k = 0;; ++k) {
     const std::int64_t t_ns = epoch_ns(k, rate_hz);
     if (t_ns > end_ns) break;
-    out.push_back(model.sample(traj.at(ns_to_s(t_ns))));
+    out.push_back(model.sample(frame(traj.at(ns_to_s(t_ns)))));
   }
 }
 
@@ -94,22 +169,42 @@ Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duratio
   Simulation sim;
   sim.scenario = scenario;
   sim.seed = seed;
-  const Trajectory traj(scenario.motion);
+  const Trajectory traj(scenario.motion, scenario.vehicle);
   sim.duration_s = duration_s > 0.0            ? duration_s
                    : scenario.duration_s > 0.0 ? scenario.duration_s
                                                : traj.motion_duration_s();
 
   FilterConfig reference_cfg;
   reference_cfg.decimal_year = scenario.decimal_year;
-  ImuModel imu(scenario.imu, scenario.temperature, scenario.perfect, seed);
-  GpsModel gps(scenario.gps, scenario.perfect, seed);
+  ImuModel imu(scenario.imu, scenario.temperature, scenario.perfect, seed, scenario.mems,
+               scenario.vibration);
+  DrawnParameters& d = sim.drawn;
+  draw_geometry(scenario, seed, d);
+  d.turn_on = imu.turn_on();
+  d.gyro_g_sensitivity = imu.g_sensitivity();
+  if (const Vibration* v = imu.vibration()) {
+    d.engine_hz = v->fundamental_hz();
+    d.engine_amplitude = v->amplitude();
+  }
+  d.receiver = draw_receiver_events(scenario.receiver, scenario.gps.rate_hz, sim.duration_s, seed);
+  GpsModel gps(scenario.gps, scenario.perfect, seed, scenario.receiver,
+               scenario.receiver.any() ? &d.receiver : nullptr);
   MagModel mag(scenario.mag, scenario.perfect, runtime::magnetic_reference(reference_cfg),
                scenario.decimal_year, seed);
   sim.mag_model_error_n_nT = mag.model_error_n_nT();
-  sim.config = make_config(scenario, imu, mag);
+  sim.config = make_config(scenario, imu, mag, d);
   sim.config.devices = sim_devices(scenario);
   derive_device_settings(sim.config);
   sim.imu_calibration = sim_calibration(scenario, imu.thermal());
+
+  const ImuClock clock = make_imu_clock(scenario.imu.rate_hz, sim.duration_s, scenario.mems, seed);
+  d.imu_time_offset_s = clock.offset_s;
+  d.imu_dropped = clock.dropped;
+  const bool mounted = scenario.mems.mount_sigma_rad > 0.0;
+  const auto frame = [&](const TruthState& st) { return mounted ? rotated(st, d.C_imu_vehicle) : st; };
+  // The van's IMU: sampled at the instant of its own stamp.
+  const bool plain = clock.offset_s == 0.0 && scenario.mems.jitter_s == 0.0 &&
+                     scenario.mems.timing == SampleTiming::Instant;
 
   const std::int64_t end_ns = s_to_ns(sim.duration_s);
   const auto keep_every =
@@ -117,26 +212,35 @@ Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duratio
   const auto n_imu = static_cast<std::size_t>(sim.duration_s * scenario.imu.rate_hz) + 1;
   sim.imu.reserve(n_imu);
   sim.truth.reserve(n_imu);
+  auto next = clock.epochs.begin();
   for (std::int64_t k = 0;; ++k) {
     const std::int64_t t_ns = epoch_ns(k, scenario.imu.rate_hz);
     if (t_ns > end_ns) break;
-    const TruthState st = traj.at(ns_to_s(t_ns));
-    sim.imu.push_back(imu.sample(st));
+    const TruthState st = frame(traj.at(ns_to_s(t_ns)));
+    if (next != clock.epochs.end() && next->k == k) {
+      sim.imu.push_back(imu.sample(plain ? instant_input(st)
+                                         : imu_input(traj, *next, scenario, d.C_imu_vehicle)));
+      ++next;
+    }
     sim.truth.push_back({t_ns, st.r_e_m, st.v_e_mps, Eigen::Quaterniond(st.C_b_e).normalized()});
     if (k % keep_every == 0) sim.sensor_truth.push_back({t_ns, imu.errors(), imu.temperature_C()});
   }
-  sample_sensor(traj, scenario.gps.rate_hz, sim.duration_s, gps, sim.gps);
+  // The receiver sees the antenna on the vehicle: its lever arm in vehicle axes.
+  sample_sensor(traj, d.receiver.rate_hz, sim.duration_s, gps, sim.gps,
+                [](const TruthState& st) { return st; });
+  const std::vector<std::array<double, 2>>* outage_lists[] = {&scenario.gps.outages_s,
+                                                              &d.receiver.outages_s};
   const auto in_outage = [&](const GpsSample& g) {
     const double t = ns_to_s(g.t_ns);
-    for (const auto& o : scenario.gps.outages_s)
-      if (t >= o[0] && t < o[1]) return true;
+    for (const auto* list : outage_lists)
+      for (const auto& o : *list)
+        if (t >= o[0] && t < o[1]) return true;
     return false;
   };
   sim.gps.erase(std::remove_if(sim.gps.begin(), sim.gps.end(), in_outage), sim.gps.end());
-  sample_sensor(traj, scenario.mag.rate_hz, sim.duration_s, mag, sim.mag);
+  if (scenario.mag.enabled) sample_sensor(traj, scenario.mag.rate_hz, sim.duration_s, mag, sim.mag, frame);
   return sim;
 }
-
 std::string summary(const Simulation& sim) {
   const Scenario& sc = sim.scenario;
   double path_m = 0.0, max_speed = 0.0, h_min = 1e300, h_max = -1e300;
@@ -173,7 +277,7 @@ std::string summary(const Simulation& sim) {
       sc.name.c_str(), static_cast<unsigned long long>(sim.seed), sim.duration_s, o.lat_rad / kDegToRad,
       o.lon_rad / kDegToRad, o.h_m, sc.decimal_year, path_m, max_speed, h_max - h_min, sim.imu.size(),
       sc.imu.rate_hz, imu_levels, sim.sensor_truth.front().temp_a_C.x(),
-      sim.sensor_truth.back().temp_a_C.x(), sim.gps.size(), sc.gps.rate_hz,
+      sim.sensor_truth.back().temp_a_C.x(), sim.gps.size(), sim.drawn.receiver.rate_hz,
       sc.gps.lever_arm_b_m.x(), sc.gps.lever_arm_b_m.y(), sc.gps.lever_arm_b_m.z(), gps_levels,
       sc.gps.latency_s, sim.mag.size(), sc.mag.rate_hz, mag_levels);
   return buf;

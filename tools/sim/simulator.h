@@ -13,6 +13,7 @@
 #include "filter/imu_error_model.h"
 #include "core/samples.h"
 #include "filter/strapdown.h"
+#include "tools/sim/drawn_parameters.h"
 #include "tools/sim/scenario.h"
 
 namespace navd::sim {
@@ -41,6 +42,8 @@ struct Simulation {
   // The simulated ADC card's calibration (DIR/calibration.toml), which the
   // config's [imu.device] names.
   drv::ImuCalibration imu_calibration;
+  // Everything else the run drew (DIR/truth_params.json).
+  DrawnParameters drawn;
 };
 
 /// Rate at which Simulation::sensor_truth is kept (the errors change slowly).

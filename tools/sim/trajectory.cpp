@@ -60,7 +60,16 @@ Eigen::Vector3d TruthState::w_ib_b_radps() const {
   return w_eb_b_radps + C_b_e.transpose() * earth::omega_ie_e();
 }
 
-Trajectory::Trajectory(const Motion& motion) : motion_(motion) {
+TruthState rotated(const TruthState& body, const Eigen::Matrix3d& C_i_b) {
+  TruthState s = body;
+  s.C_b_n0 = body.C_b_n0 * C_i_b;
+  s.C_b_e = body.C_b_e * C_i_b;
+  s.w_eb_b_radps = C_i_b.transpose() * body.w_eb_b_radps;
+  return s;
+}
+
+Trajectory::Trajectory(const Motion& motion, const VehicleLevels& vehicle)
+    : motion_(motion), vehicle_(vehicle) {
   if (motion_.segments.empty()) throw std::runtime_error("trajectory: the motion has no segments");
   r0_e_ = earth::geodetic_to_ecef(motion_.origin);
   C_n0_e_ = earth::C_n_e(motion_.origin.lat_rad, motion_.origin.lon_rad);
@@ -146,8 +155,17 @@ TruthState Trajectory::at(double t_s) const {
 
   // Body attitude z-y-x: yaw psi, pitch theta = grade + pitch offset, roll phi;
   // body rate from the Euler rates (Titterton & Weston eq. 3.47).
-  const double phi = c.roll.value, theta = c.grade.value + c.pitch.value, psi = c.yaw.value;
-  const double dphi = c.roll.rate, dtheta = c.grade.rate + c.pitch.rate, dpsi = c.yaw.rate;
+  double phi = c.roll.value, theta = c.grade.value + c.pitch.value, psi = c.yaw.value;
+  double dphi = c.roll.rate, dtheta = c.grade.rate + c.pitch.rate, dpsi = c.yaw.rate;
+  if (vehicle_.any()) {
+    const double a_lat = u * c.yaw.rate, da_lat = c.speed.rate * c.yaw.rate + u * c.yaw.accel;
+    phi -= vehicle_.roll_rad_per_mps2 * a_lat;
+    dphi -= vehicle_.roll_rad_per_mps2 * da_lat;
+    theta += vehicle_.pitch_rad_per_mps2 * c.speed.rate;
+    dtheta += vehicle_.pitch_rad_per_mps2 * c.speed.accel;
+    psi -= vehicle_.sideslip_rad_per_mps2 * a_lat;
+    dpsi -= vehicle_.sideslip_rad_per_mps2 * da_lat;
+  }
   s.C_b_n0 = euler_to_C_b_n(phi, theta, psi);
   const double sf = std::sin(phi), cf = std::cos(phi), st = std::sin(theta), ct = std::cos(theta);
   s.w_eb_b_radps = {dphi - dpsi * st, dtheta * cf + dpsi * ct * sf, -dtheta * sf + dpsi * ct * cf};

@@ -4,10 +4,16 @@
 // Speed u along the path, path heading psi and grade gamma, body pitch and
 // roll offsets are smoothed-trapezoid profiles (profile.h); the velocity is
 //   v_n0 = u [cos(gamma) cos(psi), cos(gamma) sin(psi), -sin(gamma)]
-// (along body x while the pitch offset is zero: no sideslip), acceleration
+// (along body x while the pitch offset is zero and without the vehicle's own
+// motion below), acceleration
 // and body rate are its analytic derivatives, and the position is the
 // integral of v_n0 by Gauss-Legendre quadrature between the profiles' break
 // points (the integrand is analytic there; error far below 1e-9 m).
+// The vehicle's own motion (VehicleLevels) turns the body away from the path
+// in proportion to the lateral acceleration a_lat = u dpsi/dt (sideslip:
+// yaw -= k_slip a_lat; body roll out of the turn: roll -= k_roll a_lat) and
+// pitches it with the longitudinal one (pitch += k_pitch du/dt); the body
+// rates follow from the profiles' second derivatives, still closed-form.
 #pragma once
 
 #include <Eigen/Dense>
@@ -45,7 +51,7 @@ class Trajectory {
   /// Validates the motion (throws std::runtime_error for an empty segment
   /// list). After the last segment the vehicle keeps its final speed,
   /// heading and attitude (at rest when the last segment stops).
-  explicit Trajectory(const Motion& motion);
+  explicit Trajectory(const Motion& motion, const VehicleLevels& vehicle = {});
 
   TruthState at(double t_s) const;
 
@@ -62,6 +68,7 @@ class Trajectory {
   Eigen::Vector3d integrate_velocity(double t0_s, double t1_s) const;
 
   Motion motion_;
+  VehicleLevels vehicle_;
   std::vector<double> starts_;  // segment start times; back() is the end
   // Per segment: speed, yaw, grade, pitch, roll pieces.
   std::vector<std::array<ProfilePiece, 5>> pieces_;
@@ -70,5 +77,10 @@ class Trajectory {
   Eigen::Vector3d r0_e_;
   Eigen::Matrix3d C_n0_e_;
 };
+
+/// The state of a frame i rigidly turned from the body b by C_i_b (i axes to b
+/// axes) at the same point: C_i_e = C_b_e C_i_b, w_ei_i = C_b_i w_eb_b (an IMU
+/// mounted off the vehicle axes).
+TruthState rotated(const TruthState& body, const Eigen::Matrix3d& C_i_b);
 
 }  // namespace navd::sim
