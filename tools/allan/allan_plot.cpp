@@ -47,7 +47,7 @@ std::string script(const ImuAllan& a, const std::string& data, const std::string
       const std::string lc = std::string(" lc rgb '") + kColours[j] + "'";
       if (j > 0) s << ", ";
       s << post::gp_quote(data) << " using 1:" << axis + 2 << " with linespoints pt 7 ps 0.6" << lc
-        << " title '" << ax.name << "'"
+        << " title '" << ax.name << "' noenhanced"
         << ", sqrt(" << N * N << "/x + " << B * B << " + " << K * K << "*x/3) with lines dt 2" << lc
         << " notitle";
       if (N > 0) s << ", " << N << "/sqrt(x) with lines dt 3" << lc << " notitle";

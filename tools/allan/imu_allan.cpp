@@ -130,7 +130,7 @@ std::string imu_keys_toml(const ImuAllan& a) {
       "bias_tau_s = %.4g  # the flat part of that gyro's Allan curve\n"
       "gyro_bias_process_deg_per_h = %.4g  # bias instability as the steady-state sigma\n"
       "accel_bias_process_mg = %.4g\n",
-      window ? "the static window (engine running)" : "the Allan fit", 1.0 / a.tau0_s,
+      window ? "the static window (--window-s)" : "the Allan fit", 1.0 / a.tau0_s,
       white_unit(0, white(largest(a, 0, white))), white_unit(3, white(largest(a, 3, white))),
       largest(a, 0, bias).fit.tau_min_s, bias_unit(0, bias(largest(a, 0, bias))),
       bias_unit(3, bias(largest(a, 3, bias))));
