@@ -21,6 +21,9 @@ constexpr std::array<Choice<BiasProcess>, 2> kBiasProcess{
     {{"random_walk", BiasProcess::RandomWalk}, {"gauss_markov", BiasProcess::GaussMarkov}}};
 constexpr std::array<Choice<MagMode>, 3> kMagMode{
     {{"vector", MagMode::Vector}, {"heading", MagMode::Heading}, {"off", MagMode::Off}}};
+constexpr std::array<Choice<SampleTiming>, 3> kSampleTiming{{{"instant", SampleTiming::Instant},
+                                                             {"mean_before", SampleTiming::MeanBefore},
+                                                             {"mean_after", SampleTiming::MeanAfter}}};
 constexpr std::array<Choice<AlignMode>, 3> kAlignMode{{{"static", AlignMode::Static},
                                                        {"in_motion", AlignMode::InMotion},
                                                        {"auto", AlignMode::Auto}}};
@@ -45,6 +48,8 @@ void visit_schema(V& v, Config& c) {
   v.number("rate_hz", imu.rate_hz, kSI, Range::Positive, "nominal sample rate");
   v.number("max_gap_s", imu.max_gap_s, kSI, Range::Positive,
            "a longer interval between samples is coasted over, not integrated");
+  v.choice("sample_timing", imu.sample_timing, kSampleTiming,
+           "instant, mean_before or mean_after: a sample's value at its stamp or the mean over the interval before/after it");
   v.rotation("body_to_vehicle_rpy_deg", imu.C_b_v, "IMU body axes to vehicle axes");
   v.number("gyro_arw_deg_per_sqrt_h", imu.gyro_arw_rad_per_sqrts, kDegPerSqrtH,
            Range::NonNegative, "angle random walk");
@@ -90,6 +95,8 @@ void visit_schema(V& v, Config& c) {
   v.vec3("lever_arm_b_m", gps.lever_arm_b_m, "antenna position in body axes from the IMU centre");
   v.number("lever_arm_sigma_m", gps.lever_arm_sigma_m, kSI, Range::NonNegative,
            "initial sigma of the lever-arm state");
+  v.number("time_offset_s", gps.time_offset_s, kSI, Range::Any,
+           "a fix stamped t is valid at IMU time t + this: the time-offset state's start, or a fixed correction");
   v.number("time_offset_sigma_s", gps.time_offset_sigma_s, kSI, Range::NonNegative,
            "initial sigma of the time-offset state");
   v.flag("fuse_velocity", gps.fuse_velocity, "fuse GPS velocity with position");
@@ -99,6 +106,18 @@ void visit_schema(V& v, Config& c) {
            "reset position and velocity to GPS after rejecting it this long");
   v.number("min_sigma_m", gps.min_sigma_m, kSI, Range::NonNegative,
            "floor on the receiver's reported position sigma");
+  v.number("min_sigma_rtk_float_m", gps.min_sigma_rtk_float_m, kSI, Range::NonNegative,
+           "floor on the position sigma of an RTK float fix");
+  v.number("min_sigma_differential_m", gps.min_sigma_differential_m, kSI, Range::NonNegative,
+           "floor on the position sigma of a DGPS/SBAS fix");
+  v.number("min_sigma_single_m", gps.min_sigma_single_m, kSI, Range::NonNegative,
+           "floor on the position sigma of a single (or unclassified) fix");
+  v.integer("consistency_window", gps.consistency_window, 0, 100000,
+            "fixes per innovation-consistency test that scales the receiver's sigmas (0: face value)");
+  v.number("sigma_scale_max", gps.sigma_scale_max, kSI, Range::Positive,
+           "largest factor on the receiver's sigmas from the innovations");
+  v.integer("inflate_after_rejections", gps.inflate_after_rejections, 0, 100000,
+            "consecutive rejected fixes that inflate the position and velocity covariance (0: never)");
 
   auto& mag = c.filter.mag;
   v.section("mag", "magnetometer");

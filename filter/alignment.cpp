@@ -9,9 +9,12 @@
 namespace navd {
 namespace {
 
-// Consecutive fixes further apart than this do not give a track velocity: a
-// 1 Hz receiver with one fix lost is the slowest that still does.
+// Fixes further apart than this do not give a track velocity: a 1 Hz
+// receiver with one fix lost is the slowest that still does. Nearer than the
+// minimum the differenced positions' noise (2 cm over 0.1 s is 0.3 m/s, 6 deg
+// of course at 3 m/s) would swamp the track.
 constexpr std::int64_t kTrackFromFixesMax_ns = 1'500'000'000;
+constexpr std::int64_t kTrackFromFixesMin_ns = 900'000'000;
 // A fix older than this is too old to align on (one period of a 1 Hz receiver).
 constexpr std::int64_t kFreshFix_ns = 1'000'000'000;
 // In motion, roll is not observable from the velocity and pitch only from its
@@ -30,6 +33,12 @@ void Aligner::add_imu(const ImuSample& s, bool is_static) {
     temp_C_ = s.temp_a_C;
   }
   if (!is_static) {
+    if (static_since_ns_ >= 0 && n_f_ > 0 && ns_to_s(last_t_ns_ - static_since_ns_) >= cfg_.align.static_duration_s) {
+      const Eigen::Vector3d f = sum_f_ / n_f_;
+      level_roll_ = std::atan2(-f.y(), -f.z());
+      level_pitch_ = std::atan2(f.x(), std::hypot(f.y(), f.z()));
+      have_level_ = true;
+    }
     static_since_ns_ = -1;
     sum_f_.setZero();
     sum_B_.setZero();
@@ -50,16 +59,33 @@ void Aligner::add_mag(const Eigen::Vector3d& B_b_nT) {
 
 void Aligner::add_gps(const GpsSample& g) {
   // A receiver without velocity (e.g. a GNSS position file) still shows the
-  // vehicle's track through consecutive fixes.
-  const bool derive = !g.has_velocity && have_gps_ && g.t_ns > gps_.t_ns && g.t_ns - gps_.t_ns <= kTrackFromFixesMax_ns;
+  // vehicle's track through fixes a second apart; between two such the last
+  // track velocity stands.
   const GpsSample prev = gps_;
   gps_ = g;
   have_gps_ = true;
-  if (derive) {
+  if (g.has_velocity) {
+    derived_ = false;
+    return;
+  }
+  if (!have_base_ || g.t_ns - base_.t_ns > kTrackFromFixesMax_ns || g.t_ns <= base_.t_ns) {
+    base_ = g;
+    have_base_ = true;
+    derived_ = false;
+    return;
+  }
+  if (g.t_ns - base_.t_ns >= kTrackFromFixesMin_ns) {
     const Eigen::Vector3d dr_e = earth::geodetic_to_ecef({g.lat_rad, g.lon_rad, g.h_m}) -
-                                 earth::geodetic_to_ecef({prev.lat_rad, prev.lon_rad, prev.h_m});
-    gps_.v_n_mps = earth::C_n_e(g.lat_rad, g.lon_rad).transpose() * dr_e / ns_to_s(g.t_ns - prev.t_ns);
+                                 earth::geodetic_to_ecef({base_.lat_rad, base_.lon_rad, base_.h_m});
+    gps_.v_n_mps = earth::C_n_e(g.lat_rad, g.lon_rad).transpose() * dr_e / ns_to_s(g.t_ns - base_.t_ns);
     gps_.has_velocity = true;
+    gps_.has_vertical_velocity = false;
+    derived_ = true;
+    base_ = g;
+  } else if (derived_) {
+    gps_.v_n_mps = prev.v_n_mps;
+    gps_.has_velocity = true;
+    gps_.has_vertical_velocity = false;
   }
 }
 
@@ -121,13 +147,20 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
         magnetic_heading_rad(sum_B_ / n_B_, roll, pitch, mag_ref_->field_n_nT(g, cfg_.decimal_year));
     C_b_n = euler_to_C_b_n(roll, pitch, yaw);
   } else if (want_motion && motion_ready) {
-    // Body x along the track; roll unobservable from velocity, so level with
-    // a wider sigma and let the accelerometers and GPS settle it.
+    // Vehicle x along the track. Roll is unobservable from velocity and pitch
+    // only from a measured vertical velocity: the level of the last static
+    // window when there was one, else level, with a wider sigma; the
+    // accelerometers and GPS settle the rest.
     const double yaw = std::atan2(gps_.v_n_mps.y(), gps_.v_n_mps.x());
-    const double pitch = std::atan2(-gps_.v_n_mps.z(), speed);
+    const double pitch = gps_.has_vertical_velocity && !derived_ ? std::atan2(-gps_.v_n_mps.z(), speed) : 0.0;
     C_b_n = euler_to_C_b_n(0.0, pitch, yaw) * cfg_.imu.C_b_v;
+    if (have_level_) {
+      const Eigen::Vector3d rpy = C_b_n_to_euler(C_b_n);
+      C_b_n = euler_to_C_b_n(level_roll_, level_pitch_, rpy.z());
+    }
     v_n = gps_.v_n_mps;
-    rp_sigma = std::max(rp_sigma, kInMotionTiltSigma_rad);
+    if (derived_) v_n.z() = 0.0;
+    if (!have_level_) rp_sigma = std::max(rp_sigma, kInMotionTiltSigma_rad);
   } else {
     return false;
   }
@@ -137,6 +170,7 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
   x.nav.t_ns = t_ns;
   x.nav.q_b_e = Eigen::Quaterniond(C_b_e).normalized();
   x.lever_arm_b_m = cfg_.gps.lever_arm_b_m;
+  x.gps_time_offset_s = cfg_.gps.time_offset_s;
   // The fix is up to a second old; carry it forward along the GPS velocity.
   const double age = ns_to_s(t_ns - gps_.t_ns);
   x.nav.r_e_m = earth::geodetic_to_ecef(g) + C_n_e * v_n * age - C_b_e * x.lever_arm_b_m;

@@ -1,7 +1,9 @@
 // Initial alignment: roll and pitch by levelling the accelerometers at rest,
-// heading from the magnetometer (static), or heading and pitch from the GPS
-// velocity once the vehicle moves (in motion). Position from GPS; initial
-// covariance from the configuration.
+// heading from the magnetometer (static), or heading from the GPS course once
+// the vehicle moves (in motion), with the roll and pitch of the last static
+// window when there was one. Pitch comes from the GPS vertical velocity only
+// when the receiver measured it, never from differenced positions. Position
+// from GPS; initial covariance from the configuration.
 // Reference: Groves, 2nd ed., sec. 5.6 (levelling) and 6.1 (magnetic heading).
 #pragma once
 
@@ -39,6 +41,13 @@ class Aligner {
   const MagneticReference* mag_ref_;
   Eigen::Vector3d sum_f_ = Eigen::Vector3d::Zero(), sum_B_ = Eigen::Vector3d::Zero();
   int n_f_ = 0, n_B_ = 0;
+  // The level of the last static window at least static_duration_s long.
+  bool have_level_ = false;
+  double level_roll_ = 0.0, level_pitch_ = 0.0;
+  // Position-only receivers: the fix the track velocity is differenced from
+  // (a second back, so that position noise does not swamp it).
+  bool have_base_ = false, derived_ = false;
+  GpsSample base_;
   std::int64_t static_since_ns_ = -1, last_t_ns_ = 0;
   bool have_gps_ = false;
   GpsSample gps_;

@@ -2,6 +2,7 @@
 
 #include "filter/chi_square.h"
 #include "filter/earth.h"
+#include "filter/gps_consistency.h"
 #include "filter/magnetic_field.h"
 
 namespace navd {
@@ -81,9 +82,9 @@ int EpochCollector::collect_gps(const ImuSample& s, const Context& ctx, const Me
   imu_.correct(ctx.x, rate, 0.0, w, f);
   const Eigen::Vector3d a_e = ctx.x.nav.q_b_e * f + ctx.gravity.at(ctx.x.nav.r_e_m) -
                               2.0 * earth::omega_ie_e().cross(ctx.x.nav.v_e_mps);
-  const Eigen::Vector3d sig = g.sigma_r_n_m.cwiseMax(cfg_.gps.min_sigma_m);
+  const Eigen::Vector3d sig = g.sigma_r_n_m.cwiseMax(gps_sigma_floor_m(cfg_.gps, g.fix));
   gps_pos_.set(earth::geodetic_to_ecef({g.lat_rad, g.lon_rad, g.h_m}),
-               C_n_e * sig.cwiseAbs2().asDiagonal() * C_n_e.transpose(), dt);
+               gps_variance_scale_ * (C_n_e * sig.cwiseAbs2().asDiagonal() * C_n_e.transpose()), dt);
   int k = 0;
   models[k] = &gps_pos_;
   gates[k++] = gate_gps_pos_;

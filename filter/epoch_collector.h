@@ -41,6 +41,8 @@ class EpochCollector {
   /// The models due at delayed IMU sample s, written to models and gates
   /// (room for kMaxModelsPerEpoch); returns how many.
   int collect(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates);
+  /// Factor on the receiver's position variances (filter/gps_consistency.h).
+  void set_gps_variance_scale(double k2) { gps_variance_scale_ = k2; }
   /// The GPS fix of the last collect(), if it had one (for the reset to GPS).
   const GpsSample& epoch_gps() const { return epoch_gps_; }
   /// B in body axes from a raw reading: C_m_b soft_iron^-1 (B_m - hard_iron).
@@ -75,6 +77,7 @@ class EpochCollector {
                   ref_B_n_ = Eigen::Vector3d::Zero();
   bool gps_in_epoch_ = false;
   GpsSample epoch_gps_;
+  double gps_variance_scale_ = 1.0;
 };
 
 }  // namespace navd

@@ -14,6 +14,12 @@ namespace navd {
 enum class BiasProcess { RandomWalk, GaussMarkov };
 enum class MagMode { Off, Vector, Heading };
 enum class AlignMode { Static, InMotion, Auto };
+/// What an IMU sample's value stands for (docs/filter.md, "Sample timing"):
+/// the rate at its time stamp (Instant: rates vary linearly between
+/// samples), or the mean over the interval before the stamp (MeanBefore) or
+/// after it (MeanAfter), held over that interval. Increments always cover an
+/// interval: Instant is MeanBefore for them.
+enum class SampleTiming { Instant, MeanBefore, MeanAfter };
 
 /// Optional error-state blocks. Position, velocity and attitude are always on.
 struct StateSelection {
@@ -34,6 +40,7 @@ struct ImuConfig {
   // Longer intervals between samples are not integrated: the delayed filter
   // coasts over them (docs/filter.md, "IMU gaps").
   double max_gap_s = 0.1;
+  SampleTiming sample_timing = SampleTiming::Instant;
   Eigen::Matrix3d C_b_v = Eigen::Matrix3d::Identity();  // body (IMU) to vehicle
   double accel_vrw_mps_per_sqrts = 0.05 / 60.0;         // velocity random walk
   double gyro_arw_rad_per_sqrts = 0.1 * M_PI / 180.0 / 60.0;
@@ -61,11 +68,23 @@ struct ImuConfig {
 struct GpsConfig {
   Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();  // antenna in body axes
   double lever_arm_sigma_m = 0.05;
+  double time_offset_s = 0.0;  // initial value of the time-offset state (else a fixed correction)
   double time_offset_sigma_s = 0.01;
   bool fuse_velocity = true;
   double gate_probability = 0.9999;  // chi-square gate
   double reset_after_rejected_s = 5.0;  // reset position/velocity after this long rejected
   double min_sigma_m = 0.005;  // floor on the receiver's reported sigmas
+  // Floors by fix class (above min_sigma_m): an RTK float, DGPS/SBAS or
+  // single fix is never better than these, whatever the receiver reports.
+  // Files without a fix column are Single.
+  double min_sigma_rtk_float_m = 0.1;
+  double min_sigma_differential_m = 0.5;
+  double min_sigma_single_m = 0.0;
+  // Receiver sigmas scaled by the innovations, and the covariance inflated
+  // after a run of rejections (filter/gps_consistency.h).
+  int consistency_window = 50;
+  double sigma_scale_max = 10.0;
+  int inflate_after_rejections = 3;
 };
 
 struct MagConfig {

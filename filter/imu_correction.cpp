@@ -21,7 +21,7 @@ bool zero_params(const Eigen::Vector3d& s, const Off& o) {
 }  // namespace
 
 ImuCorrector::ImuCorrector(const ImuConfig& cfg, const StateLayout& L)
-    : thermal_(cfg.thermal), L_(L), thermal_in_filter_(L.has(Block::AccelTemp)) {}
+    : thermal_(cfg.thermal), L_(L), thermal_in_filter_(L.has(Block::AccelTemp)), timing_(cfg.sample_timing) {}
 
 void ImuCorrector::correct(const FilterState& x, const ImuSample& s, double dt_s,
                            Eigen::Vector3d& w_out, Eigen::Vector3d& f_out) const {

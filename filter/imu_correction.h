@@ -43,11 +43,13 @@ class ImuCorrector {
   void gyro_jacobian(const FilterState& x, const Eigen::Vector3d& w_ib_b_radps, RowBlock3& J) const;
 
   bool thermal_in_filter() const { return thermal_in_filter_; }
+  SampleTiming timing() const { return timing_; }
 
  private:
   const ThermalModel thermal_;
   const StateLayout L_;
   const bool thermal_in_filter_;
+  const SampleTiming timing_;
 };
 
 }  // namespace navd

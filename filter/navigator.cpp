@@ -46,6 +46,7 @@ Navigator::Navigator(const FilterConfig& cfg, const MagneticReference* mag_ref)
       aligner_(cfg, L_, mag_ref),
       half_period_ns_(s_to_ns(0.5 / cfg.imu.rate_hz)),
       collector_(cfg_, L_, imu_, mag_ref),
+      gps_check_(consistency_config(cfg.gps)),
       delay_(cfg),
       records_(kMaxUpdateRecords),
       P_(StateMatrix::Zero(L_.n(), L_.n())),
@@ -214,6 +215,11 @@ void Navigator::fuse_epoch(const ImuSample& s) {
     if (st.outcome[i].type == MeasType::GpsPos) {
       gps_seen = true;
       gps_ok = st.outcome[i].accepted;
+      const double inflation = gps_check_.observe(st.outcome[i].nis, st.outcome[i].dim, gates[i], gps_ok);
+      if (inflation > 1.0) inflate_pos_vel(inflation);
+      collector_.set_gps_variance_scale(gps_check_.variance_scale());
+      counters_.gps_sigma_scale = std::sqrt(gps_check_.variance_scale());
+      counters_.gps_inflations = gps_check_.inflations();
     }
   }
   corrected_ |= any;
@@ -245,6 +251,17 @@ void Navigator::fuse_epoch(const ImuSample& s) {
   }
 }
 
+void Navigator::inflate_pos_vel(double factor) {
+  // D P D with D = sqrt(factor) on the position and velocity rows: their
+  // variances grow by the factor, their correlations (with the attitude and
+  // the sensor errors) are kept, and P stays positive definite.
+  const double k = std::sqrt(factor);
+  for (int b : {L_.at(Block::Pos), L_.at(Block::Vel)}) {
+    P_.middleRows<3>(b) *= k;
+    P_.middleCols<3>(b) *= k;
+  }
+}
+
 void Navigator::reset_to_gps(const GpsSample& g) {
   const Eigen::Matrix3d C_n_e = earth::C_n_e(g.lat_rad, g.lon_rad);
   const double dt = ns_to_s(x_.nav.t_ns - g.t_ns);
@@ -257,7 +274,7 @@ void Navigator::reset_to_gps(const GpsSample& g) {
     P_.middleRows<3>(b).setZero();
     P_.middleCols<3>(b).setZero();
   }
-  const Eigen::Vector3d sig = g.sigma_r_n_m.cwiseMax(cfg_.gps.min_sigma_m);
+  const Eigen::Vector3d sig = g.sigma_r_n_m.cwiseMax(gps_sigma_floor_m(cfg_.gps, g.fix));
   P_.block<3, 3>(ip, ip) = C_n_e * sig.cwiseAbs2().asDiagonal() * C_n_e.transpose();
   const double sv = g.has_velocity ? g.sigma_v_mps : cfg_.align.velocity_sigma_mps;
   P_.block<3, 3>(iv, iv) = sv * sv * Eigen::Matrix3d::Identity();

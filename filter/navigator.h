@@ -20,6 +20,7 @@
 #include "filter/alignment.h"
 #include "filter/delay_line.h"
 #include "filter/epoch_collector.h"
+#include "filter/gps_consistency.h"
 #include "filter/iekf.h"
 #include "filter/output_predictor.h"
 #include "filter/propagation.h"
@@ -86,6 +87,7 @@ class Navigator {
   void add_static(const ImuSample& s);
   void fuse_epoch(const ImuSample& s);
   void reset_to_gps(const GpsSample& g);
+  void inflate_pos_vel(double factor);
   void record(std::int64_t t_ns, const UpdateStats& st);
   bool healthy() const;
 
@@ -98,6 +100,7 @@ class Navigator {
   Aligner aligner_;
   std::int64_t half_period_ns_;
   EpochCollector collector_;
+  GpsConsistency gps_check_;
   DelayLine delay_;  // samples the delayed filter has not reached yet
   RingBuffer<UpdateRecord> records_;
 

@@ -19,7 +19,16 @@ ImuIncrement imu_increment(const ImuCorrector& imu, const FilterState& x, const 
   Eigen::Vector3d w0, f0, w1, f1;
   imu.correct(x, prev, dt, w0, f0);
   imu.correct(x, cur, dt, w1, f1);
-  return cur.increments ? increment_from_deltas(w0, f0, w1, f1, dt) : increment_from_rates(w0, f0, w1, f1, dt);
+  const SampleTiming timing = imu.timing();
+  if (timing == SampleTiming::MeanAfter) {
+    // The interval carries prev's value, held: no coning within it; the
+    // sculling of a constant rate and force is the 0.5 dtheta x dv term.
+    const double k = cur.increments ? 1.0 : dt;
+    return increment_from_deltas(k * w0, k * f0, k * w0, k * f0, dt);
+  }
+  if (cur.increments) return increment_from_deltas(w0, f0, w1, f1, dt);
+  if (timing == SampleTiming::MeanBefore) return increment_from_deltas(w0 * dt, f0 * dt, w1 * dt, f1 * dt, dt);
+  return increment_from_rates(w0, f0, w1, f1, dt);
 }
 
 OutputPredictor::OutputPredictor(const ImuCorrector& imu, const Eigen::Matrix3d& C_b_v, double max_gap_s)

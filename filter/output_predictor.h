@@ -27,7 +27,11 @@ namespace navd {
 /// Returns true when it coasted.
 bool navigation_step(NavState& s, const ImuIncrement& inc, earth::GravityCache& gravity, double max_gap_s);
 
-/// The compensated increment of the interval (prev, cur] with x's sensor errors.
+/// The compensated increment of the interval (prev, cur] with x's sensor
+/// errors, under the IMU's sample timing (SampleTiming): instant rates as
+/// linear between the samples, a mean before the stamp as cur's value held
+/// over the interval (two-sample coning and sculling with prev's), a mean
+/// after it as prev's value held.
 ImuIncrement imu_increment(const ImuCorrector& imu, const FilterState& x, const ImuSample& prev,
                            const ImuSample& cur);
 

@@ -41,7 +41,8 @@ GpsCsvWriter::GpsCsvWriter(std::string path, const std::string& comment)
 
 void GpsCsvWriter::write(const GpsSample& s) {
   const double none = std::numeric_limits<double>::quiet_NaN();
-  const Eigen::Vector3d v = s.has_velocity ? s.v_n_mps : Eigen::Vector3d::Constant(none);
+  Eigen::Vector3d v = s.has_velocity ? s.v_n_mps : Eigen::Vector3d::Constant(none);
+  if (!s.has_vertical_velocity) v.z() = none;
   const double row[13] = {ns_to_s(s.t_ns),      s.lat_rad * kRadToDeg, s.lon_rad * kRadToDeg,
                           s.h_m,                v.x(),                 v.y(),
                           v.z(),                s.sigma_r_n_m.x(),     s.sigma_r_n_m.y(),

@@ -16,12 +16,13 @@ namespace navd::io {
 std::vector<std::string> gps_columns();
 
 /// Reads gps.csv. Without a fix column fix is Single; without t_rx_s the
-/// arrival time is the time of validity; a row with empty vn, ve, vd has no
-/// velocity. Timestamps must be strictly increasing.
+/// arrival time is the time of validity; vn, ve, vd may be empty or nan: a
+/// row without vn or ve has no velocity, one without vd only a horizontal
+/// one. Timestamps must be strictly increasing.
 ReadResult<std::vector<GpsSample>> read_gps_csv(const std::string& path);
 
 /// Streams GpsSamples to gps.csv (all columns; a sample without velocity
-/// leaves vn, ve, vd empty).
+/// leaves vn, ve, vd empty, one without a vertical velocity vd).
 class GpsCsvWriter {
  public:
   explicit GpsCsvWriter(std::string path, const std::string& comment = "");

@@ -94,6 +94,8 @@ bool RowParser::parse(std::size_t i, double& out, bool allow_empty) {
   if (plain_decimal(f.data(), f.data() + f.size(), out)) return true;
   const auto r = std::from_chars(f.data(), f.data() + f.size(), out);
   if (r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(out)) return true;
+  // "nan" is how many writers (numpy, pandas, printf) say "no value".
+  if (allow_empty && r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isnan(out)) return true;
   const std::string quoted = "'" + std::string(f) + "'";
   if (r.ec == std::errc::result_out_of_range) {
     return reject(i, SkipReason::BadValue, quoted + " is out of range");

@@ -24,7 +24,7 @@ class RowParser {
 
   /// Field i as a finite number (std::from_chars, whole field).
   bool number(std::size_t i, double& out);
-  /// As number(), but an empty field is allowed and gives NaN.
+  /// As number(), but an empty field or "nan" is allowed and gives NaN.
   bool number_or_empty(std::size_t i, double& out);
   /// Field i as a time (s) strictly after the last accepted row's time.
   bool time_s(std::size_t i, double& t_s);

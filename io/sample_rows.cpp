@@ -50,13 +50,12 @@ bool parse_row(RowParser& row, const GpsLayout& l, GpsSample& s) {
         !row.number_or_empty(v[2], vel.z())) {
       return false;
     }
-    const int n_empty = std::isnan(vel.x()) + std::isnan(vel.y()) + std::isnan(vel.z());
-    if (n_empty != 0 && n_empty != 3) {
-      return row.reject(v[0], SkipReason::NotANumber,
-                        "velocity must be given in all of vn, ve, vd or left empty in all");
-    }
-    s.has_velocity = n_empty == 0;
-    if (s.has_velocity) s.v_n_mps = vel;
+    // What the row carries is used: a horizontal velocity without vd (a
+    // receiver giving speed and course) is fused as horizontal only. A vd
+    // without vn and ve has no place in GpsSample and is dropped.
+    s.has_velocity = !std::isnan(vel.x()) && !std::isnan(vel.y());
+    s.has_vertical_velocity = s.has_velocity && !std::isnan(vel.z());
+    if (s.has_velocity) s.v_n_mps << vel.x(), vel.y(), s.has_vertical_velocity ? vel.z() : 0.0;
   }
   if (l.sigma_v) {
     double sv;

@@ -62,6 +62,7 @@ bool TextFile::next(std::string_view& line) {
     const std::size_t len = nl ? static_cast<std::size_t>(nl - start) : end_ - begin_;
     line = strip(std::string_view(start, len));
     begin_ += nl ? len + 1 : len;
+    end_offset_ += nl ? len + 1 : len;
     ++line_no_;
     if (!line.empty() && line.front() != '#') return true;
   }

@@ -30,6 +30,10 @@ class TextFile {
   /// 1-based number of the line last returned by next().
   std::size_t line_no() const { return line_no_; }
 
+  /// Byte offset in the file just past the line last returned by next() and
+  /// its newline (what a logger's time-tag file counts, io/rtklib_tag.h).
+  std::size_t end_offset() const { return end_offset_; }
+
   /// Upper bound of the lines left (for reserving storage).
   std::size_t lines_left() const { return line_count_ - line_no_; }
 
@@ -43,6 +47,7 @@ class TextFile {
   bool eof_ = false;
   std::size_t line_no_ = 0;
   std::size_t line_count_ = 0;
+  std::size_t end_offset_ = 0;
 };
 
 /// Splits a CSV line at every ','; fields are stripped of surrounding blanks

@@ -110,14 +110,45 @@ TEST(Navigator, ErrorFreeVanIsWithinMillimetresAndMillidegreesAfter120s) {
 namespace navd {
 namespace {
 
-// A GPS that jumps 50 m and stays there is first rejected by the gate; after
-// gps.reset_after_rejected_s of rejections the filter resets its position to
-// it, says so in its counters and status, and follows the GPS again.
-TEST(Navigator, GpsThatStaysRejectedResetsThePositionToIt) {
+// A GPS that jumps 50 m and stays there is first rejected by the gate. Three
+// rejections in a row say the model is wrong, not the fixes: the position
+// and velocity covariance is inflated and the filter follows the GPS without
+// a reset, counting the inflation.
+// The van drive with its GPS jumped north by jump_m from t = 100 s on.
+sim::Simulation van_with_gps_jump(double jump_m) {
   sim::Simulation s = van_150s();
-  const double jump_m = 50.0;
   for (GpsSample& g : s.gps)
     if (g.t_ns >= s_to_ns(100.0)) g.lat_rad += jump_m / 6.37e6;
+  return s;
+}
+
+TEST(Navigator, GpsThatStaysRejectedInflatesTheCovarianceInsteadOfCoasting) {
+  const sim::Simulation s = van_with_gps_jump(50.0);
+  const MagneticReference ref = runtime::magnetic_reference(s.config.filter);
+  Navigator nav(s.config.filter, &ref);
+  std::size_t gn = 0, mn = 0;
+  std::int64_t followed_ns = -1;
+  replay(nav, s, 0, s.imu.size(), gn, mn, [&](std::size_t) {
+    Solution sol;
+    if (followed_ns < 0 && nav.output_t_ns() > s_to_ns(100.0) && nav.solution(sol) &&
+        std::fabs((sol.position.lat_rad - s.gps[gn - 1].lat_rad) * 6.37e6) < 1.0)
+      followed_ns = sol.t_ns;
+  });
+  const NavCounters& c = nav.counters();
+  EXPECT_EQ(c.gps_resets, 0);
+  EXPECT_GE(c.gps_inflations, 1);
+  EXPECT_LE(c.rejected[static_cast<int>(MeasType::GpsPos)], 10);
+  ASSERT_GT(followed_ns, 0) << "never followed the jumped GPS";
+  EXPECT_LT(ns_to_s(followed_ns) - 100.0, 2.0) << "followed the GPS within 2 s, not after a 5 s reset";
+}
+
+// With the inflation off, after gps.reset_after_rejected_s of rejections the
+// filter resets its position to the GPS, the last resort, says so in its
+// counters and status, and follows the GPS again.
+TEST(Navigator, GpsThatStaysRejectedResetsThePositionToIt) {
+  const double jump_m = 50.0;
+  sim::Simulation s = van_with_gps_jump(jump_m);
+  s.config.filter.gps.inflate_after_rejections = 0;
   const MagneticReference ref = runtime::magnetic_reference(s.config.filter);
   Navigator nav(s.config.filter, &ref);
   std::size_t gn = 0, mn = 0;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "filter/earth.h"
+#include "filter/output_predictor.h"
 #include "filter/rotation.h"
 #include "filter_fixtures.h"
 
@@ -192,6 +193,43 @@ TEST(Strapdown, QuaternionStaysNormalisedOverAMillionTumblingSteps) {
   }
   std::printf("[ tumbling 1e6 steps ] max | |q| - 1 | = %.2e\n", worst);
   EXPECT_LT(worst, 1e-12);
+}
+
+}  // namespace
+}  // namespace navd
+
+namespace navd {
+namespace {
+
+// Samples of a yaw rate ramping up, w(t) = a t, as a MEMS part with an output
+// filter (or a simulator averaging its truth) delivers them: the mean over
+// the interval before each stamp, or after it. The rotation of an interval
+// is exactly the sample's mean times dt when integrated under the matching
+// imu.sample_timing, and off by a dt^2 / 2 when taken as instantaneous.
+TEST(SampleTiming, MeanRatesIntegrateExactlyUnderTheirConvention) {
+  const double a = 2.0, dt = 0.01, t1 = 1.0, t0 = t1 - dt;
+  const double angle = 0.5 * a * (t1 * t1 - t0 * t0);  // exact rotation over (t0, t1]
+  const auto sample = [](double t, double w) {
+    ImuSample s;
+    s.t_ns = s_to_ns(t);
+    s.w_ib_b_radps = Eigen::Vector3d(0.0, 0.0, w);
+    return s;
+  };
+  const auto rotation = [&](SampleTiming timing, const ImuSample& prev, const ImuSample& cur) {
+    ImuConfig cfg;
+    cfg.sample_timing = timing;
+    const StateLayout L(StateSelection{});
+    const ImuCorrector imu(cfg, L);
+    return imu_increment(imu, FilterState{}, prev, cur).dphi_b_rad.z();
+  };
+  const double mean_before_t0 = a * (t0 - dt / 2), mean_before_t1 = a * (t1 - dt / 2);
+  const ImuSample b0 = sample(t0, mean_before_t0), b1 = sample(t1, mean_before_t1);
+  EXPECT_NEAR(rotation(SampleTiming::MeanBefore, b0, b1), angle, 1e-15);
+  EXPECT_NEAR(rotation(SampleTiming::Instant, b0, b1), angle - a * dt * dt / 2, 1e-15);
+  const ImuSample f0 = sample(t0, a * (t0 + dt / 2)), f1 = sample(t1, a * (t1 + dt / 2));
+  EXPECT_NEAR(rotation(SampleTiming::MeanAfter, f0, f1), angle, 1e-15);
+  // Instantaneous samples of the ramp stay exact under instant.
+  EXPECT_NEAR(rotation(SampleTiming::Instant, sample(t0, a * t0), sample(t1, a * t1)), angle, 1e-15);
 }
 
 }  // namespace

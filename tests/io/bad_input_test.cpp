@@ -130,11 +130,11 @@ TEST(GpsBadRows, DomainChecks) {
       "t_rx_s\n"
       "1,45,7,100,0,0,0,1,1,2,0.1,1,1.05\n"    // 2 good
       "2,95,7,100,0,0,0,1,1,2,0.1,1,2.05\n"    // 3 latitude
-      "3,45,7,100,0,,0,1,1,2,0.1,1,3.05\n"     // 4 partial velocity
-      "4,45,7,100,0,0,0,0,1,2,0.1,1,4.05\n"    // 5 zero sigma
-      "5,45,7,100,0,0,0,1,1,2,0.1,3,5.05\n"    // 6 fix code
-      "6,45,7,100,0,0,0,1,1,2,0.1,1,5.9\n"     // 7 arrival before validity
-      "7,45,7,100,,,,1,1,2,,0,7.05\n");        // 8 good, no velocity
+      "4,45,7,100,0,0,0,0,1,2,0.1,1,4.05\n"    // 4 zero sigma
+      "5,45,7,100,0,0,0,1,1,2,0.1,3,5.05\n"    // 5 fix code
+      "6,45,7,100,0,0,0,1,1,2,0.1,1,5.9\n"     // 6 arrival before validity
+      "7,45,7,100,,,,1,1,2,,0,7.05\n"          // 7 good, no velocity
+      "8,45,7,100,1,2,3,1,1,2,,1,8.05\n");     // 8 a velocity without its sigma
   const auto [gps, report] = read_gps_csv(path);
   ASSERT_EQ(gps.size(), 2u);
   EXPECT_FALSE(gps[1].has_velocity);
@@ -142,10 +142,35 @@ TEST(GpsBadRows, DomainChecks) {
   EXPECT_EQ(report.skipped_for(SkipReason::BadValue), 4u);
   EXPECT_EQ(report.skipped_for(SkipReason::NotANumber), 1u);
   EXPECT_THAT(report.messages[0], HasSubstr("gps.csv:3: field lat_deg: not in [-90, 90]"));
-  EXPECT_THAT(report.messages[1], HasSubstr("gps.csv:4: field vn_mps: velocity must be given"));
-  EXPECT_THAT(report.messages[2], HasSubstr("gps.csv:5: field sigma_n_m: sigma must be positive"));
-  EXPECT_THAT(report.messages[3], HasSubstr("gps.csv:6: field fix:"));
-  EXPECT_THAT(report.messages[4], HasSubstr("gps.csv:7: field t_rx_s: arrival before"));
+  EXPECT_THAT(report.messages[1], HasSubstr("gps.csv:4: field sigma_n_m: sigma must be positive"));
+  EXPECT_THAT(report.messages[2], HasSubstr("gps.csv:5: field fix:"));
+  EXPECT_THAT(report.messages[3], HasSubstr("gps.csv:6: field t_rx_s: arrival before"));
+  EXPECT_THAT(report.messages[4], HasSubstr("gps.csv:8: field sigma_v_mps: empty, but the row has a velocity"));
+}
+
+// Receivers that give speed and course only, or no velocity, write empty or
+// nan components: each row is used for what it carries, none is skipped.
+TEST(GpsPartialVelocity, UsedForWhatItCarries) {
+  const std::string path = test::write_text(
+      "gps.csv",
+      "t_s,lat_deg,lon_deg,h_m,vn_mps,ve_mps,vd_mps,sigma_n_m,sigma_e_m,sigma_d_m,sigma_v_mps\n"
+      "1,45,7,100,1.5,-2.5,nan,1,1,2,0.1\n"     // horizontal only (nan)
+      "2,45,7,100,1.5,-2.5,,1,1,2,0.1\n"        // horizontal only (empty)
+      "3,45,7,100,nan,nan,nan,1,1,2,nan\n"      // none
+      "4,45,7,100,1.5,,0.5,1,1,2,0.1\n"         // no horizontal pair: no velocity
+      "5,45,7,100,1.5,-2.5,0.5,1,1,2,0.1\n");   // all three
+  const auto [gps, report] = read_gps_csv(path);
+  EXPECT_TRUE(report.clean()) << report.summary();
+  ASSERT_EQ(gps.size(), 5u);
+  for (int i : {0, 1}) {
+    EXPECT_TRUE(gps[i].has_velocity);
+    EXPECT_FALSE(gps[i].has_vertical_velocity);
+    EXPECT_EQ(gps[i].v_n_mps, Eigen::Vector3d(1.5, -2.5, 0.0));
+  }
+  EXPECT_FALSE(gps[2].has_velocity);
+  EXPECT_FALSE(gps[3].has_velocity);
+  EXPECT_TRUE(gps[4].has_vertical_velocity);
+  EXPECT_EQ(gps[4].v_n_mps, Eigen::Vector3d(1.5, -2.5, 0.5));
 }
 
 TEST(MagBadRows, TimeMustIncrease) {

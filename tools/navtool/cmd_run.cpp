@@ -5,21 +5,26 @@
 #include <iostream>
 #include <memory>
 
+#include "io/generic_imu.h"
 #include "io/input_format.h"
 #include "io/mag_csv.h"
+#include "io/rtklib_pos.h"
+#include "runtime/gps_capture.h"
 #include "runtime/log_inputs.h"
 #include "runtime/magnetic_setup.h"
 #include "runtime/nis_log.h"
 #include "runtime/run_inputs.h"
 #include "runtime/solution_csv.h"
+#include "runtime/time_offset.h"
 #include "tools/navtool/commands.h"
 
 namespace navd::tool {
 namespace {
 
 struct RunArgs {
-  std::string config, imu, gps, mag, log, out, format = "csv";
+  std::string config, imu, gps, mag, log, out, format = "csv", imu_format, gps_format, imu_map;
   double until_s = std::numeric_limits<double>::infinity();
+  bool estimate_time_offset = false;
 };
 
 void print_progress(double f) {
@@ -28,17 +33,41 @@ void print_progress(double f) {
   if (f >= 1.0) std::fputc('\n', stderr);
 }
 
-// The CSV (or KF-GINS) files.
-runtime::RunInputs read_files(const RunArgs& a) {
+io::ReadResult<std::vector<ImuSample>> read_imu_file(const RunArgs& a) {
+  const std::string f = a.imu_format.empty() ? a.format : a.imu_format;
+  if (!a.imu_map.empty() && f != "generic")
+    throw CLI::ValidationError("--imu-map", "goes with --imu-format generic");
+  if (f != "generic") return io::read_imu(a.imu, io::parse_input_format(f));
+  if (a.imu_map.empty()) throw CLI::ValidationError("--imu-format generic", "needs --imu-map");
+  io::GenericImuResult r = io::read_generic_imu(a.imu, io::parse_generic_imu_map(a.imu_map));
+  if (r.clock)
+    std::fprintf(stderr, "%s: tick mapped to GPS time through the time tags: %.9f s per tick, "
+                 "logger latency removed %.3f s median, %.3f s at most\n",
+                 a.imu.c_str(), r.clock->scale_s_per_tick, r.clock->latency_median_s, r.clock->latency_max_s);
+  return std::move(r.samples);
+}
+
+std::vector<GpsSample> read_gps_file(const RunArgs& a, const NavdConfig& cfg) {
+  const std::string f = a.gps_format.empty() ? a.format : a.gps_format;
+  if (f == "raw") {
+    runtime::GpsCapture c = runtime::read_gps_capture(a.gps, cfg.devices.gps);
+    std::cerr << c.summary << "\n";
+    return std::move(c.samples);
+  }
+  auto gps = f == "rtklib-pos" ? io::read_rtklib_pos(a.gps) : io::read_gps(a.gps, io::parse_input_format(f));
+  std::cerr << gps.report.summary() << "\n";
+  return std::move(gps.data);
+}
+
+// The CSV (or KF-GINS, generic IMU, RTKLIB, raw receiver) files.
+runtime::RunInputs read_files(const RunArgs& a, const NavdConfig& cfg) {
   if (a.imu.empty() || a.gps.empty())
     throw CLI::ValidationError("--imu and --gps", "are required without --log");
-  const io::InputFormat format = io::parse_input_format(a.format);
   runtime::RunInputs in;
-  auto imu = io::read_imu(a.imu, format);
-  auto gps = io::read_gps(a.gps, format);
+  auto imu = read_imu_file(a);
   in.imu = std::move(imu.data);
-  in.gps = std::move(gps.data);
-  std::cerr << imu.report.summary() << "\n" << gps.report.summary() << "\n";
+  std::cerr << imu.report.summary() << "\n";
+  in.gps = read_gps_file(a, cfg);
   if (!a.mag.empty()) {
     auto mag = io::read_mag_csv(a.mag);
     in.mag = std::move(mag.data);
@@ -63,7 +92,18 @@ int run(const RunArgs& a) {
   NavdConfig cfg = !a.config.empty() ? load_config(a.config)
                    : !a.log.empty()  ? runtime::config_from_log(a.log)
                                      : throw CLI::ValidationError("--config", "is required without --log");
-  const runtime::RunInputs in = a.log.empty() ? read_files(a) : read_log(a, cfg);
+  const runtime::RunInputs in = a.log.empty() ? read_files(a, cfg) : read_log(a, cfg);
+  if (a.estimate_time_offset) {
+    const runtime::TimeOffsetEstimate e = runtime::estimate_time_offset(in.imu, in.gps);
+    if (e.found) {
+      std::fprintf(stderr, "time offset from the gyro and the GNSS course: %.4f s, sigma %.4f s (correlation %.2f, "
+                   "%d course rates); gps.time_offset_s set to it\n", e.offset_s, e.sigma_s, e.correlation, e.fixes);
+      cfg.filter.gps.time_offset_s = e.offset_s;
+    } else {
+      std::fprintf(stderr, "time offset: not found (%d course rates while moving, best correlation %.2f); "
+                   "gps.time_offset_s stays %.4f s\n", e.fixes, e.correlation, cfg.filter.gps.time_offset_s);
+    }
+  }
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off) {
     if (in.mag.empty())
@@ -80,12 +120,19 @@ int run(const RunArgs& a) {
   opt.until_s = a.until_s;
   if (isatty(STDERR_FILENO)) opt.progress = print_progress;
   runtime::FeedSinks sinks;
-  sinks.solution = [&](const Solution& s) { out.write(s); };
+  Solution last;
+  sinks.solution = [&](const Solution& s) {
+    out.write(s);
+    last = s;
+  };
   if (nis)
     sinks.update = [&](const UpdateRecord& u) { nis->write(u); };
   const runtime::FeedResult r = runtime::run_inputs(cfg, ref.get(), in, opt, sinks);
   out.close();
   std::cerr << runtime::run_summary(r) << "\n";
+  if (r.solutions > 0 && layout.has(Block::GpsTimeOffset))
+    std::fprintf(stderr, "gps time offset: %.4f s, sigma %.4f s (at the end)\n", last.estimate.gps_time_offset_s,
+                 last.sigma(layout.at(Block::GpsTimeOffset)));
   return r.solutions > 0 ? 0 : 3;
 }
 
@@ -98,8 +145,17 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   sub->add_option("--mag", a->mag, "mag.csv");
   sub->add_option("--log", a->log, "raw.navlog: decode the recording instead of CSV files");
   sub->add_option("--out", a->out, "solution.csv to write")->required();
-  sub->add_option("--format", a->format, "input format: csv or kf-gins");
+  sub->add_option("--format", a->format, "input format of both files: csv or kf-gins");
+  sub->add_option("--imu-format", a->imu_format, "IMU file format: csv, kf-gins or generic (default: --format)");
+  sub->add_option("--imu-map", a->imu_map,
+                  "generic IMU: 'columns=ax,ay,az,gx,gy,gz,tick; accel=g; gyro=deg/s; axes=x,-y,-z; tag=FILE' "
+                  "(docs/formats.md)");
+  sub->add_option("--gps-format", a->gps_format,
+                  "GPS file format: csv, kf-gins, rtklib-pos or raw (a receiver capture: NMEA, UBX, "
+                  "NovAtel, through navd's decoder) (default: --format)");
   sub->add_option("--until", a->until_s, "ignore inputs after this time (s)");
+  sub->add_flag("--estimate-time-offset", a->estimate_time_offset,
+                "estimate the GPS time offset from the gyro and the GNSS course first (docs/filter.md)");
   set_action(sub, [a] { return run(*a); });
 });
 
