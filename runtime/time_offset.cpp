@@ -49,7 +49,10 @@ YawRate yaw_rate(const std::vector<ImuSample>& imu) {
     const Eigen::Vector3d f = cum_f[hi + 1] - cum_f[lo];
     const Eigen::Vector3d down = -f.normalized();  // specific force points up
     const double dt = y.t_s[i] - y.t_s[i - 1];
-    const double w = imu[i].increments ? imu[i].w_ib_b_radps.dot(down) / dt : imu[i].w_ib_b_radps.dot(down);
+    // An increment covers (t_{i-1}, t_i]; rates at the two ends are averaged
+    // (a rectangle would shift the integral by half a sample).
+    const double w = imu[i].increments ? imu[i].w_ib_b_radps.dot(down) / dt
+                                       : 0.5 * (imu[i - 1].w_ib_b_radps + imu[i].w_ib_b_radps).dot(down);
     y.cum[i] = y.cum[i - 1] + w * dt;
   }
   return y;

@@ -227,3 +227,47 @@ TEST(Navigator, HandsOutItsLinearizationAndUpdateRecords) {
 
 }  // namespace
 }  // namespace navd
+
+namespace navd {
+namespace {
+
+// The angle (rad) between the gravity directions in body axes of two
+// attitudes: their tilt difference, whatever their headings.
+double tilt_between(const Eigen::Quaterniond& a_b_e, const Eigen::Quaterniond& b_b_e, const Eigen::Vector3d& r_e) {
+  const Eigen::Vector3d up = r_e.normalized();
+  const Eigen::Vector3d a = a_b_e.conjugate() * up, b = b_b_e.conjugate() * up;
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+// Position-only GNSS (a KF-GINS GNSS file) and no magnetometer, the van
+// standing still for its first minute: the filter levels on the static
+// window, takes the heading from the course once moving, never a pitch from
+// differenced heights, and then fuses the fixes without a reset.
+TEST(Navigator, PositionOnlyGnssWithoutMagnetometerAlignsLevelAndKeepsItsFixes) {
+  sim::Simulation s = van_150s();
+  for (GpsSample& g : s.gps) {
+    g.has_velocity = g.has_vertical_velocity = false;
+    g.v_n_mps.setZero();
+  }
+  s.config.filter.mag.mode = MagMode::Off;
+  Navigator nav(s.config.filter, nullptr);
+  std::size_t gn = 0, mn = s.mag.size();
+  double tilt_at_alignment = -1.0, worst_tilt_driving = 0.0;
+  replay(nav, s, 0, s.imu.size(), gn, mn, [&](std::size_t) {
+    if (!nav.aligned()) return;
+    const NavState& x = nav.state().nav;
+    const NavState& truth = s.truth[index_at(s, ns_to_s(x.t_ns))];
+    const double tilt = tilt_between(x.q_b_e, truth.q_b_e, truth.r_e_m);
+    if (tilt_at_alignment < 0.0) tilt_at_alignment = tilt;
+    else worst_tilt_driving = std::max(worst_tilt_driving, ns_to_s(x.t_ns) > 100.0 ? tilt : 0.0);
+  });
+  ASSERT_GE(tilt_at_alignment, 0.0) << "never aligned";
+  EXPECT_LT(tilt_at_alignment * kRadToDeg, 0.2);
+  EXPECT_LT(worst_tilt_driving * kRadToDeg, 0.1);
+  const NavCounters& c = nav.counters();
+  EXPECT_EQ(c.gps_resets, 0);
+  EXPECT_LE(c.rejected[static_cast<int>(MeasType::GpsPos)], c.fused[static_cast<int>(MeasType::GpsPos)] / 100);
+}
+
+}  // namespace
+}  // namespace navd

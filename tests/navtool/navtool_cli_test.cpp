@@ -184,3 +184,45 @@ TEST_F(NavtoolCli, KfGinsFormatsRunThroughTheFilter) {
 
 }  // namespace
 }  // namespace navd::test
+
+namespace navd::test {
+namespace {
+
+// The generic IMU importer, told imu.csv's own layout, reads it to the same
+// samples: the solution is byte for byte the csv path's. An RTKLIB .pos of
+// the same fixes runs through the filter too.
+TEST_F(NavtoolCli, GenericImuAndRtklibPosImportersRunThroughTheFilter) {
+  ASSERT_EQ(navtool(run_args(f("imu.csv"), f("navd.toml"))).status, 0);
+  const Result g = navtool("run --config " + f("navd.toml") + " --imu " + f("imu.csv") + " --gps " + f("gps.csv") +
+                           " --mag " + f("mag.csv") + " --out " + f("generic_solution.csv") +
+                           " --imu-format generic --imu-map 'header=2; columns=t,gx,gy,gz,ax,ay,az,-,-,-'");
+  ASSERT_EQ(g.status, 0) << g.output;
+  std::vector<std::string> a = lines_of(f("solution.csv")), b = lines_of(f("generic_solution.csv"));
+  ASSERT_GT(a.size(), 1000u);
+  a.erase(a.begin());  // the comment line names the inputs
+  b.erase(b.begin());
+  EXPECT_TRUE(a == b) << "the generic importer changed the samples";
+  {
+    std::ofstream pos(dir_ / "sol.pos");
+    pos << "%  GPST  latitude(deg) longitude(deg) height(m) Q ns sdn(m) sde(m) sdu(m) sdne(m) sdeu(m) sdun(m) "
+           "age(s) ratio vn(m/s) ve(m/s) vu(m/s) sdvn sdve sdvu sdvne sdveu sdvun\n";
+    pos.precision(12);
+    for (const GpsSample& s : sim_->gps)
+      pos << "0 " << ns_to_s(s.t_ns) << ' ' << s.lat_rad * 180.0 / M_PI << ' ' << s.lon_rad * 180.0 / M_PI << ' '
+          << s.h_m << " 1 20 " << s.sigma_r_n_m.x() << ' ' << s.sigma_r_n_m.y() << ' ' << s.sigma_r_n_m.z()
+          << " 0 0 0 0 0 " << s.v_n_mps.x() << ' ' << s.v_n_mps.y() << ' ' << -s.v_n_mps.z() << ' ' << s.sigma_v_mps
+          << ' ' << s.sigma_v_mps << ' ' << s.sigma_v_mps << " 0 0 0\n";
+  }
+  const Result p = navtool("run --config " + f("navd.toml") + " --imu " + f("imu.csv") + " --gps " + f("sol.pos") +
+                           " --gps-format rtklib-pos --mag " + f("mag.csv") + " --out " + f("pos_solution.csv"));
+  ASSERT_EQ(p.status, 0) << p.output;
+  EXPECT_THAT(p.output, HasSubstr("0 resets"));
+  const Result ev = navtool("eval --truth " + f("truth.csv") + " --solution " + f("pos_solution.csv") + " --from 30");
+  ASSERT_EQ(ev.status, 0) << ev.output;
+  const Result bad = navtool(run_args(f("imu.csv"), f("navd.toml")) + " --imu-map 'columns=t'");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_THAT(bad.output, HasSubstr("--imu-map"));
+}
+
+}  // namespace
+}  // namespace navd::test

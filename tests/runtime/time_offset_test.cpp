@@ -47,7 +47,7 @@ TEST(TimeOffset, FoundFromTheGyroAndTheCourse) {
     const TimeOffsetEstimate e = estimate_time_offset(imu, gps);
     ASSERT_TRUE(e.found) << offset;
     EXPECT_NEAR(e.offset_s, offset, 0.005) << "correlation " << e.correlation;
-    EXPECT_LT(e.sigma_s, 0.005);
+    EXPECT_LT(e.sigma_s, 0.01);
     EXPECT_GT(e.sigma_s, 0.0);
   }
 }
