@@ -138,15 +138,18 @@ TEST(RealWalk, BridgesTenSecondGnssOutages) {
   double sum_max = 0.0, worst_ratio = 0.0;
   for (const auto& [a, b] : outages) {
     double max_e = 0.0, ratio = 0.0;
+    int evaluated = 0;
     for (const GpsSample& ref : w.ref) {
       const double t = ns_to_s(ref.t_ns - t0);
       double e, s;
       if (t < a || t >= b || !horizontal_error(r, ref, e, s)) continue;
+      ++evaluated;
       if (e > max_e) {
         max_e = e;
         ratio = e / s;
       }
     }
+    EXPECT_EQ(evaluated, 40) << "the solution must cover every reference epoch of the window";
     std::printf("outage %.0f-%.0f s: max horizontal error %.2f m, error/sigma there %.2f\n", a, b, max_e, ratio);
     sum_max += max_e;
     worst_ratio = std::max(worst_ratio, ratio);
