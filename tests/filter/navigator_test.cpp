@@ -110,14 +110,45 @@ TEST(Navigator, ErrorFreeVanIsWithinMillimetresAndMillidegreesAfter120s) {
 namespace navd {
 namespace {
 
-// A GPS that jumps 50 m and stays there is first rejected by the gate; after
-// gps.reset_after_rejected_s of rejections the filter resets its position to
-// it, says so in its counters and status, and follows the GPS again.
-TEST(Navigator, GpsThatStaysRejectedResetsThePositionToIt) {
+// A GPS that jumps 50 m and stays there is first rejected by the gate. Three
+// rejections in a row say the model is wrong, not the fixes: the position
+// and velocity covariance is inflated and the filter follows the GPS without
+// a reset, counting the inflation.
+// The van drive with its GPS jumped north by jump_m from t = 100 s on.
+sim::Simulation van_with_gps_jump(double jump_m) {
   sim::Simulation s = van_150s();
-  const double jump_m = 50.0;
   for (GpsSample& g : s.gps)
     if (g.t_ns >= s_to_ns(100.0)) g.lat_rad += jump_m / 6.37e6;
+  return s;
+}
+
+TEST(Navigator, GpsThatStaysRejectedInflatesTheCovarianceInsteadOfCoasting) {
+  const sim::Simulation s = van_with_gps_jump(50.0);
+  const MagneticReference ref = runtime::magnetic_reference(s.config.filter);
+  Navigator nav(s.config.filter, &ref);
+  std::size_t gn = 0, mn = 0;
+  std::int64_t followed_ns = -1;
+  replay(nav, s, 0, s.imu.size(), gn, mn, [&](std::size_t) {
+    Solution sol;
+    if (followed_ns < 0 && nav.output_t_ns() > s_to_ns(100.0) && nav.solution(sol) &&
+        std::fabs((sol.position.lat_rad - s.gps[gn - 1].lat_rad) * 6.37e6) < 1.0)
+      followed_ns = sol.t_ns;
+  });
+  const NavCounters& c = nav.counters();
+  EXPECT_EQ(c.gps_resets, 0);
+  EXPECT_GE(c.gps_inflations, 1);
+  EXPECT_LE(c.rejected[static_cast<int>(MeasType::GpsPos)], 10);
+  ASSERT_GT(followed_ns, 0) << "never followed the jumped GPS";
+  EXPECT_LT(ns_to_s(followed_ns) - 100.0, 2.0) << "followed the GPS within 2 s, not after a 5 s reset";
+}
+
+// With the inflation off, after gps.reset_after_rejected_s of rejections the
+// filter resets its position to the GPS, the last resort, says so in its
+// counters and status, and follows the GPS again.
+TEST(Navigator, GpsThatStaysRejectedResetsThePositionToIt) {
+  const double jump_m = 50.0;
+  sim::Simulation s = van_with_gps_jump(jump_m);
+  s.config.filter.gps.inflate_after_rejections = 0;
   const MagneticReference ref = runtime::magnetic_reference(s.config.filter);
   Navigator nav(s.config.filter, &ref);
   std::size_t gn = 0, mn = 0;
@@ -192,6 +223,50 @@ TEST(Navigator, HandsOutItsLinearizationAndUpdateRecords) {
   EXPECT_GT(obs.transitions, 20000) << "one transition per IMU step after alignment";
   EXPECT_GT(obs.measurements, 1000);
   EXPECT_TRUE(obs.finite);
+}
+
+}  // namespace
+}  // namespace navd
+
+namespace navd {
+namespace {
+
+// The angle (rad) between the gravity directions in body axes of two
+// attitudes: their tilt difference, whatever their headings.
+double tilt_between(const Eigen::Quaterniond& a_b_e, const Eigen::Quaterniond& b_b_e, const Eigen::Vector3d& r_e) {
+  const Eigen::Vector3d up = r_e.normalized();
+  const Eigen::Vector3d a = a_b_e.conjugate() * up, b = b_b_e.conjugate() * up;
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+// Position-only GNSS (a KF-GINS GNSS file) and no magnetometer, the van
+// standing still for its first minute: the filter levels on the static
+// window, takes the heading from the course once moving, never a pitch from
+// differenced heights, and then fuses the fixes without a reset.
+TEST(Navigator, PositionOnlyGnssWithoutMagnetometerAlignsLevelAndKeepsItsFixes) {
+  sim::Simulation s = van_150s();
+  for (GpsSample& g : s.gps) {
+    g.has_velocity = g.has_vertical_velocity = false;
+    g.v_n_mps.setZero();
+  }
+  s.config.filter.mag.mode = MagMode::Off;
+  Navigator nav(s.config.filter, nullptr);
+  std::size_t gn = 0, mn = s.mag.size();
+  double tilt_at_alignment = -1.0, worst_tilt_driving = 0.0;
+  replay(nav, s, 0, s.imu.size(), gn, mn, [&](std::size_t) {
+    if (!nav.aligned()) return;
+    const NavState& x = nav.state().nav;
+    const NavState& truth = s.truth[index_at(s, ns_to_s(x.t_ns))];
+    const double tilt = tilt_between(x.q_b_e, truth.q_b_e, truth.r_e_m);
+    if (tilt_at_alignment < 0.0) tilt_at_alignment = tilt;
+    else worst_tilt_driving = std::max(worst_tilt_driving, ns_to_s(x.t_ns) > 100.0 ? tilt : 0.0);
+  });
+  ASSERT_GE(tilt_at_alignment, 0.0) << "never aligned";
+  EXPECT_LT(tilt_at_alignment * kRadToDeg, 0.2);
+  EXPECT_LT(worst_tilt_driving * kRadToDeg, 0.1);
+  const NavCounters& c = nav.counters();
+  EXPECT_EQ(c.gps_resets, 0);
+  EXPECT_LE(c.rejected[static_cast<int>(MeasType::GpsPos)], c.fused[static_cast<int>(MeasType::GpsPos)] / 100);
 }
 
 }  // namespace
