@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <string_view>
 
 #include "daemon/links.h"
 #include "drivers/decoding_sink.h"
@@ -15,21 +16,31 @@ namespace {
 
 constexpr std::int64_t kStepTimeout_ns = 100'000'000;
 
+// The decoders' counter names (docs/drivers*.md) that count input lost to
+// decoding, not samples that decoded but were refused or repeated.
+constexpr std::string_view kDecodeErrorCounters[] = {
+    "checksum_errors", "length_errors", "unparsed_packets",  // GPS, serial fluxgate
+    "bad_records",     "bad_slots",                          // the ADC card
+    "bad_frames",      "unexpected_blocks",                  // fluxgate on CAN, on Modbus
+    "truncated",       "overlong",       "malformed"};       // serial fluxgate
+
 // A byte or frame stream (serial, CAN): one bounded poll a step.
 template <class Transport, class Config>
 class StreamDevice final : public Device {
  public:
   StreamDevice(std::string what, const Config& cfg, drv::Decoder& decoder, drv::SampleSink& out)
-      : joint_(decoder, out), transport_(cfg, joint_), name_(std::move(what)) {}
+      : joint_(decoder, out), transport_(cfg, joint_), decoder_(decoder), name_(std::move(what)) {}
   std::string name() const override { return name_; }
   void open() override { transport_.open(); }
   void step() override { transport_.poll(kStepTimeout_ns); }
   std::uint64_t reconnects() const override { return transport_.health().counters().reconnects; }
   bool stale(std::int64_t now_ns) const override { return transport_.health().stale(now_ns); }
+  std::uint64_t decode_errors() const override { return daemon::decode_errors(decoder_); }
 
  private:
   drv::DecodingSink joint_;
   Transport transport_;
+  const drv::Decoder& decoder_;
   std::string name_;
 };
 
@@ -61,6 +72,7 @@ class RegisterDevice final : public Device {
   }
   std::uint64_t reconnects() const override { return client_.health().counters().reconnects; }
   bool stale(std::int64_t now_ns) const override { return client_.health().stale(now_ns); }
+  std::uint64_t decode_errors() const override { return daemon::decode_errors(decoder_); }
 
  private:
   drv::DecodingSink joint_;
@@ -90,6 +102,7 @@ class GpsDevice final : public Device {
   void step() override { driver_.poll(kStepTimeout_ns); }
   std::uint64_t reconnects() const override { return driver_.port().health().counters().reconnects; }
   bool stale(std::int64_t now_ns) const override { return driver_.port().health().stale(now_ns); }
+  std::uint64_t decode_errors() const override { return daemon::decode_errors(driver_.decoder()); }
 
  private:
   drv::GpsSerialDriver driver_;
@@ -108,6 +121,15 @@ std::string where(const LinkConfig& l) {
 }
 
 }  // namespace
+
+std::uint64_t decode_errors(const drv::Decoder& d) {
+  std::uint64_t n = 0;
+  d.visit_counters([&n](const char* name, std::uint64_t v) {
+    for (const std::string_view e : kDecodeErrorCounters)
+      if (e == name) n += v;
+  });
+  return n;
+}
 
 std::unique_ptr<Device> make_imu_device(const NavdConfig& c, drv::AdcImuDecoder& decoder, drv::SampleSink& out) {
   const LinkConfig& l = c.devices.imu_link;

@@ -26,7 +26,15 @@ class Device {
   /// The transport's health: reopens so far, and whether the stream is stale.
   virtual std::uint64_t reconnects() const = 0;
   virtual bool stale(std::int64_t now_ns) const = 0;
+  /// Input that did not decode so far (decode_errors()).
+  virtual std::uint64_t decode_errors() const = 0;
 };
+
+/// The sum of a decoder's counters of input that did not decode: bad
+/// checksums, impossible lengths, packets, records, slots, frames or blocks
+/// that do not parse (docs/status.md, STATUS decode_errors). Call it on the
+/// thread that feeds the decoder.
+std::uint64_t decode_errors(const drv::Decoder& d);
 
 /// The live device of each configured link (kind None: none), decoding into
 /// `out`. The decoders belong to the caller and must outlive the devices.

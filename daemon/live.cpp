@@ -121,6 +121,7 @@ class FilterThread {
       s.name = names_[r.n_sensors - 1].c_str();
       s.stale = st->health().stale;
       s.reconnects = static_cast<std::int64_t>(st->health().reconnects);
+      s.decode_errors = static_cast<std::int64_t>(st->health().decode_errors);
     }
     r.n_queues = 3;
     r.queues[0] = queue_status("imu", q_.imu);

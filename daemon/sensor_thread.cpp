@@ -44,6 +44,7 @@ void SensorThread::run() {
     device_->step();
     health_.stale = device_->stale(drv::monotonic_ns());
     health_.reconnects = device_->reconnects();
+    health_.decode_errors = device_->decode_errors();
   }
 }
 

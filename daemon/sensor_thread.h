@@ -17,6 +17,7 @@ struct SensorHealth {
   std::atomic<bool> stale{true};
   std::atomic<std::uint64_t> reconnects{0};
   std::atomic<std::uint64_t> open_failures{0};
+  std::atomic<std::uint64_t> decode_errors{0};
 };
 
 class SensorThread {

@@ -17,7 +17,7 @@ target_link_libraries(navpost PUBLIC navfilter navio)
 
 file(GLOB NAVMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mon/*.cpp)
 add_library(navmon STATIC ${NAVMON_SOURCES})
-target_link_libraries(navmon PUBLIC navconfig nlohmann_json::nlohmann_json)
+target_link_libraries(navmon PUBLIC navconfig navio nlohmann_json::nlohmann_json)
 
 file(GLOB NAVREPLAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.cpp)
 add_library(navreplay STATIC ${NAVREPLAY_SOURCES})

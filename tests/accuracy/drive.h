@@ -2,20 +2,15 @@
 // in-process: the accuracy tests' common ground.
 #pragma once
 
-#include <array>
 #include <limits>
 #include <string>
 
+#include "tests/accuracy/van_targets.h"
 #include "tools/post/eval.h"
 #include "runtime/run_inputs.h"
 #include "tools/sim/simulator.h"
 
 namespace navd::test {
-
-/// The RMS targets for the van drive judged from 120 s, in the order
-/// of post::error_component_names(): position N/E/D (m), velocity (m/s),
-/// roll, pitch, heading (deg).
-constexpr std::array<double, 9> kVanTargets = {0.008, 0.008, 0.012, 0.005, 0.005, 0.005, 0.01, 0.01, 0.04};
 
 struct DriveInputs {
   bool gps = true;

@@ -1,6 +1,9 @@
 // navtool mon: navd's live NAV and STATUS datagrams in a terminal, refreshed
 // in place (like gpsd's cgps), one summary line per interval when stdout is
-// not a terminal, or the raw datagrams with --json.
+// not a terminal, or the raw datagrams with --json; --csv keeps the NAV
+// datagrams as a solution.csv for `navtool eval`. SIGINT and SIGTERM end it
+// as --timeout does (the last summary, the CSV written).
+#include <signal.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -11,6 +14,7 @@
 
 #include "config/udp_output.h"
 #include "tools/mon/mon_view.h"
+#include "tools/mon/nav_table_log.h"
 #include "tools/mon/udp_listener.h"
 #include "tools/navtool/commands.h"
 
@@ -26,7 +30,20 @@ struct MonOptions {
   long count = 0;
   double timeout_s = 0.0;
   double interval_s = 1.0;
+  std::string csv;
+  double clock_offset_s = 0.0;
 };
+
+volatile sig_atomic_t g_stop = 0;
+
+// Without SA_RESTART, so that the listener's poll returns at once.
+void stop_on_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = [](int) { g_stop = 1; };
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 int terminal_width() {
   winsize w{};
@@ -46,6 +63,8 @@ void draw(const mon::MonView& view) {
 int run_mon(const MonOptions& o) {
   mon::UdpListener listener(o.listen);
   mon::MonView view;
+  mon::NavTableLog nav_log(o.clock_offset_s);
+  stop_on_signals();
   const bool screen = !o.json && !o.lines && isatty(STDOUT_FILENO);
   const auto start = Clock::now();
   const auto deadline = o.timeout_s > 0.0
@@ -60,13 +79,14 @@ int run_mon(const MonOptions& o) {
   bool unshown = false;
   if (screen) std::cout << "\x1b[H\x1b[2J" << std::flush;
   std::string d;
-  while (o.count == 0 || received < o.count) {
+  while ((o.count == 0 || received < o.count) && !g_stop) {
     const auto now = Clock::now();
     if (now >= deadline) break;
     const auto wait = std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(100));
     if (listener.receive(d, static_cast<int>(
                                 std::chrono::duration_cast<std::chrono::milliseconds>(wait).count()) + 1)) {
       ++received;
+      if (!o.csv.empty()) nav_log.take(nlohmann::json::parse(d, nullptr, false));
       if (o.json) {
         std::cout << d << (d.empty() || d.back() != '\n' ? "\n" : "") << std::flush;
         continue;
@@ -88,6 +108,8 @@ int run_mon(const MonOptions& o) {
     if (screen) draw(view);
     else std::cout << view.summary() << "\n" << std::flush;
   }
+  if (!o.csv.empty())
+    nav_log.write(o.csv, "navtool mon: NAV datagrams; t_s = t_mono_s - " + std::to_string(o.clock_offset_s));
   if (received == 0) {
     std::cerr << "navtool mon: no datagram arrived";
     for (const std::string& l : o.listen) std::cerr << " " << l;
@@ -110,6 +132,10 @@ NAVTOOL_COMMAND([](CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--timeout", o->timeout_s, "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--csv", o->csv, "write the NAV datagrams as a solution.csv (for navtool eval) at the end");
+  sub->add_option("--clock-offset", o->clock_offset_s,
+                  "with --csv: t_s = t_mono_s minus this (a replay's monotonic time of recording time 0)")
+      ->capture_default_str();
   set_action(sub, [o] { return run_mon(*o); });
 });
 

@@ -4,9 +4,11 @@
 #include <sys/signalfd.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
+#include "core/time.h"
 #include "runtime/log_inputs.h"
 #include "tools/navtool/commands.h"
 #include "tools/replay/player.h"
@@ -40,12 +42,25 @@ replay::RegisterTarget register_target(int port, const std::string& rtu) {
   return t;
 }
 
+// "clock: recording time 0.015500000 s plays at monotonic 8123.456789012 s,
+// speed 1": a solution of navd live at monotonic m is of recording time
+// 0.0155 + (m - 8123.456789012) * speed.
+std::string clock_line(std::int64_t t_first_ns, std::int64_t due_ns, double speed) {
+  char line[160];
+  std::snprintf(line, sizeof line, "clock: recording time %.9f s plays at monotonic %.9f s, speed %g\n",
+                ns_to_s(t_first_ns), ns_to_s(due_ns), speed);
+  return line;
+}
+
 int do_replay(ReplayArgs a) {
   const NavdConfig cfg = a.config.empty() ? runtime::config_from_log(a.log) : load_config(a.config);
   auto reader = drv::navlog::NavlogReader::open(a.log);
   a.o.imu_modbus = register_target(a.imu_tcp, a.imu_rtu);
   a.o.mag_modbus = register_target(a.mag_tcp, a.mag_rtu);
   const int stop_fd = stop_signals_fd();
+  a.o.on_start = [speed = a.o.speed](std::int64_t t_first_ns, std::int64_t due_ns) {
+    std::cout << clock_line(t_first_ns, due_ns, speed) << std::flush;
+  };
   replay::Player player(cfg, reader.header().calibration_toml, a.o);
   std::cerr << player.warnings();
   std::cout << player.endpoints() << std::flush;

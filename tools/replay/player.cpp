@@ -152,7 +152,10 @@ ReplayReport Player::run(drv::navlog::NavlogReader& reader, int stop_fd) {
   drv::RawRecord r;
   while (reader.next(r)) {
     ++rep.records;
-    if (!pacer) pacer.emplace(options_.speed, r.t_ns, start_ns);
+    if (!pacer) {
+      pacer.emplace(options_.speed, r.t_ns, start_ns);
+      if (options_.on_start) options_.on_start(r.t_ns, start_ns);
+    }
     StreamCounts& counts = rep.streams[r.stream];
     const auto it = streams_.find(r.stream);
     if (it == streams_.end() || !it->second.out) {

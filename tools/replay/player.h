@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -38,6 +39,10 @@ struct ReplayOptions {
   RegisterTarget imu_modbus;  // its unit is the config's
   RegisterTarget mag_modbus;
   std::string can_interface;  // empty: each device's configured interface
+  // Called once, before the first record plays, with that record's recorded
+  // time and the CLOCK_MONOTONIC instant it is due: the mapping between the
+  // recording's clock and the host's, which a live navd's solutions carry.
+  std::function<void(std::int64_t t_first_rec_ns, std::int64_t due_ns)> on_start;
 };
 
 struct StreamCounts {
