@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "core/units.h"
 #include "filter/earth.h"
@@ -266,7 +267,20 @@ std::string summary(const Simulation& sim) {
     std::snprintf(mag_levels, sizeof mag_levels,
                   "hard iron [%.0f %.0f %.0f] nT, noise %.0f nT, model error %.0f nT", hi.x(),
                   hi.y(), hi.z(), sc.mag.noise_nT, sc.mag.model_error_nT);
+    // The rough effects are drawn: truth_params.json has them.
+    if (sc.receiver.any()) {
+      std::snprintf(gps_levels, sizeof gps_levels,
+                    "a real receiver: %zu fix spans, %zu multipath jumps, %zu outages drawn",
+                    sim.drawn.receiver.fixes.size(), sim.drawn.receiver.multipath.size(),
+                    sim.drawn.receiver.outages_s.size());
+    }
+    if (sc.mems.time_offset_max_s > 0.0 || sc.vibration.any()) {
+      const std::size_t n = std::strlen(imu_levels);
+      std::snprintf(imu_levels + n, sizeof imu_levels - n, "; time offset %+.3f s, %zu samples dropped",
+                    sim.drawn.imu_time_offset_s, sim.drawn.imu_dropped);
+    }
   }
+  if (!sc.mag.enabled) std::snprintf(mag_levels, sizeof mag_levels, "none");
   char buf[1600];
   std::snprintf(
       buf, sizeof buf,
