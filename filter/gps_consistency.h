@@ -15,7 +15,9 @@
 //   inflated by the factor that makes the last innovation consistent (its
 //   NIS over its dimension, at most kMaxInflation), so the next fix is fused
 //   instead of the filter coasting on an overconfident covariance. The reset
-//   to GPS (gps.reset_after_rejected_s) stays the last resort.
+//   to GPS (gps.reset_after_rejected_s) stays the last resort. The navigator
+//   keeps one for position fixes and one, without the sigma scale
+//   (window 0), for velocity fixes.
 //
 // Pure: fixed-size state, no allocation.
 #pragma once

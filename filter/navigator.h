@@ -100,7 +100,8 @@ class Navigator {
   Aligner aligner_;
   std::int64_t half_period_ns_;
   EpochCollector collector_;
-  GpsConsistency gps_check_;
+  GpsConsistency gps_check_;      // position fixes: sigma scale and inflation
+  GpsConsistency gps_vel_check_;  // velocity fixes: inflation only
   DelayLine delay_;  // samples the delayed filter has not reached yet
   RingBuffer<UpdateRecord> records_;
 

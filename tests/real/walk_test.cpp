@@ -123,9 +123,9 @@ TEST(RealWalk, TracksTheRtkSolutionWithEveryFix) {
               n, rms, worst, static_cast<long long>(fused), static_cast<long long>(rejected),
               static_cast<long long>(c.gps_resets), static_cast<long long>(c.gps_inflations), c.gps_sigma_scale);
   EXPECT_GT(n, 250);
-  EXPECT_LT(rms, 1.5);
-  EXPECT_LT(worst, 6.0);
-  EXPECT_LE(rejected, (fused + rejected) * 35 / 100);
+  EXPECT_LT(rms, 1.0);
+  EXPECT_LT(worst, 5.0);
+  EXPECT_LE(rejected, (fused + rejected) * 22 / 100);
   EXPECT_EQ(c.gps_resets, 0) << "a run of rejections inflates the covariance; a reset is the last resort";
 }
 
