@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "config/daemon_config.h"
 #include "config/devices.h"
 #include "config/udp_output.h"
 #include "filter/filter_config.h"
@@ -25,6 +26,7 @@ struct NavdConfig {
   FilterConfig filter;
   OutputConfig output;
   DevicesConfig devices;
+  DaemonConfig daemon;  // navd's threads, recording, state file, log
   std::string source;  // the file (or name) the config was read from; empty for defaults
 };
 

@@ -11,6 +11,7 @@
 
 #include <array>
 
+#include "config/daemon_schema.h"
 #include "config/device_schema.h"
 #include "config/output_schema.h"
 #include "config/schema_types.h"
@@ -190,6 +191,7 @@ void visit_schema(V& v, Config& c) {
   visit_outputs(v, c);
 
   visit_devices(v, c);
+  visit_daemon(v, c);
 }
 
 }  // namespace navd::config_detail

@@ -147,6 +147,9 @@ void visit_devices(V& v, Config& c) {
   v.number("full_scale_V", mag.modbus.full_scale_V, kSI, Range::Positive, "converter: +-full scale");
   v.vec3("scale_nT_per_V", mag.modbus.scale_nT_per_V, "per axis, the sensor's data sheet");
   v.vec3("offset_nT", mag.modbus.offset_nT, "per axis");
+  v.number("temperature_C_per_V", mag.modbus.temperature_C_per_V, kSI, Range::Any,
+           "channels = 4: degC = this * volts + temperature_offset_C");
+  v.number("temperature_offset_C", mag.modbus.temperature_offset_C, kSI, Range::Any, "channels = 4");
 
   v.section("mag.device.can", "the CAN frames, when frames is \"can\"");
   v.integer("base_id", mag.can.base_id, 0, 0x1fffffff, "id of the first frame");

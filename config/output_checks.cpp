@@ -36,6 +36,11 @@ void finish_outputs(const NavdConfig& c, const std::string& file,
     throw ConfigError(file, line_of("output.udp.multicast_interface"),
                       "output.udp.multicast_interface",
                       "\"" + u.multicast_interface + "\" is not an IPv4 address (a.b.c.d)");
+  // An inflation below 1 would make the warm start more certain than the
+  // run that saved it.
+  if (!(c.daemon.state.covariance_inflation >= 1.0))
+    throw ConfigError(file, line_of("state.covariance_inflation"), "state.covariance_inflation",
+                      "must be >= 1, got " + std::to_string(c.daemon.state.covariance_inflation));
 }
 
 }  // namespace navd::config_detail

@@ -53,6 +53,12 @@ struct GpsSample {
   // is then 0 and unknown, and only the horizontal velocity is fused.
   bool has_vertical_velocity = true;
   GpsFix fix = GpsFix::Single;
+  // The receiver's time of validity on the GPS time scale (ns since
+  // 1980-01-06), where the protocol gives one; the filter does not use it,
+  // the daemon's NAV and NMEA outputs do (UTC = GPS - leap_s).
+  bool has_gps_time = false;
+  std::int64_t gps_time_ns = 0;
+  int leap_s = 18;
   SampleFlags flags;
 };
 
@@ -60,6 +66,10 @@ struct GpsSample {
 struct MagSample {
   std::int64_t t_ns = 0;
   Eigen::Vector3d B_m_nT = Eigen::Vector3d::Zero();
+  // The sensor's own temperature, where its frames carry one (for the
+  // status report; the filter does not use it).
+  bool has_temperature = false;
+  double temp_C = 0.0;
   SampleFlags flags;
 };
 

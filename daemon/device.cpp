@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <type_traits>
 
 #include "daemon/links.h"
 #include "drivers/decoding_sink.h"
@@ -19,17 +20,26 @@ constexpr std::int64_t kStepTimeout_ns = 100'000'000;
 template <class Transport, class Config>
 class StreamDevice final : public Device {
  public:
-  StreamDevice(std::string what, const Config& cfg, drv::Decoder& decoder, drv::SampleSink& out)
-      : joint_(decoder, out), transport_(cfg, joint_), name_(std::move(what)) {}
+  StreamDevice(std::string what, const Config& cfg, drv::Decoder& decoder, drv::SampleSink& out,
+               drv::RecordSink* recorder)
+      : joint_(decoder, out, recorder), transport_(cfg, joint_), decoder_(decoder), name_(std::move(what)) {}
   std::string name() const override { return name_; }
   void open() override { transport_.open(); }
   void step() override { transport_.poll(kStepTimeout_ns); }
   std::uint64_t reconnects() const override { return transport_.health().counters().reconnects; }
   bool stale(std::int64_t now_ns) const override { return transport_.health().stale(now_ns); }
+  drv::Decoder& decoder() override { return decoder_; }
+  std::string clock_note() const override {
+    if constexpr (std::is_same_v<Transport, drv::CanSocket>)
+      return transport_.kernel_timestamps() ? "records carry the kernel's receive timestamps"
+                                            : "no kernel timestamps (SO_TIMESTAMPNS refused): records carry the read time";
+    return {};
+  }
 
  private:
   drv::DecodingSink joint_;
   Transport transport_;
+  drv::Decoder& decoder_;
   std::string name_;
 };
 
@@ -39,8 +49,8 @@ template <class Poll>
 class RegisterDevice final : public Device {
  public:
   RegisterDevice(std::string what, const drv::ModbusConfig& cfg, double rate_hz, drv::Decoder& decoder,
-                 drv::SampleSink& out, Poll poll)
-      : joint_(decoder, out),
+                 drv::SampleSink& out, drv::RecordSink* recorder, Poll poll)
+      : joint_(decoder, out, recorder),
         client_(cfg, joint_),
         decoder_(decoder),
         period_ns_(std::max<std::int64_t>(1, static_cast<std::int64_t>(1e9 / rate_hz))),
@@ -61,6 +71,7 @@ class RegisterDevice final : public Device {
   }
   std::uint64_t reconnects() const override { return client_.health().counters().reconnects; }
   bool stale(std::int64_t now_ns) const override { return client_.health().stale(now_ns); }
+  drv::Decoder& decoder() override { return decoder_; }
 
  private:
   drv::DecodingSink joint_;
@@ -74,22 +85,24 @@ class RegisterDevice final : public Device {
 
 template <class Poll>
 std::unique_ptr<Device> register_device(std::string what, const LinkConfig& l, std::uint16_t stream,
-                                        drv::Decoder& decoder, drv::SampleSink& out, Poll poll) {
+                                        drv::Decoder& decoder, drv::SampleSink& out, drv::RecordSink* recorder,
+                                        Poll poll) {
   return std::make_unique<RegisterDevice<Poll>>(std::move(what), modbus_config(l, stream), l.poll_rate_hz, decoder,
-                                                out, std::move(poll));
+                                                out, recorder, std::move(poll));
 }
 
 class GpsDevice final : public Device {
  public:
-  GpsDevice(const NavdConfig& c, drv::SampleSink& out)
+  GpsDevice(const NavdConfig& c, drv::SampleSink& out, drv::RecordSink* recorder)
       : driver_(serial_config(c.devices.gps_link, c.devices.gps.gps_stream), c.devices.gps,
-                !c.devices.gps.hunt_bauds.empty(), out),
+                !c.devices.gps.hunt_bauds.empty(), out, recorder),
         path_(c.devices.gps_link.path) {}
   std::string name() const override { return "gps: serial " + path_; }
   void open() override { driver_.open(); }
   void step() override { driver_.poll(kStepTimeout_ns); }
   std::uint64_t reconnects() const override { return driver_.port().health().counters().reconnects; }
   bool stale(std::int64_t now_ns) const override { return driver_.port().health().stale(now_ns); }
+  drv::Decoder& decoder() override { return driver_.decoder(); }
 
  private:
   drv::GpsSerialDriver driver_;
@@ -109,48 +122,50 @@ std::string where(const LinkConfig& l) {
 
 }  // namespace
 
-std::unique_ptr<Device> make_imu_device(const NavdConfig& c, drv::AdcImuDecoder& decoder, drv::SampleSink& out) {
+std::unique_ptr<Device> make_imu_device(const NavdConfig& c, drv::AdcImuDecoder& decoder, drv::SampleSink& out,
+                                        drv::RecordSink* recorder) {
   const LinkConfig& l = c.devices.imu_link;
   const drv::AdcImuConfig& card = c.devices.imu;
   const std::string what = "imu: " + where(l);
   switch (l.kind) {
     case LinkKind::ModbusRtu:
     case LinkKind::ModbusTcp:
-      return register_device(what, l, card.card_stream, decoder, out,
+      return register_device(what, l, card.card_stream, decoder, out, recorder,
                              [card](drv::ModbusClient& m, drv::Decoder& d, std::int64_t now) {
                                drv::poll_adc_card(m, card, d, now);
                              });
     case LinkKind::Can:
       return std::make_unique<StreamDevice<drv::CanSocket, drv::CanConfig>>(what, can_config(l, card.card_stream),
-                                                                          decoder, out);
+                                                                          decoder, out, recorder);
     case LinkKind::None:
     case LinkKind::Serial: break;  // refused by the config loader
   }
   return nullptr;
 }
 
-std::unique_ptr<Device> make_gps_device(const NavdConfig& c, drv::SampleSink& out) {
+std::unique_ptr<Device> make_gps_device(const NavdConfig& c, drv::SampleSink& out, drv::RecordSink* recorder) {
   if (c.devices.gps_link.kind != LinkKind::Serial) return nullptr;
-  return std::make_unique<GpsDevice>(c, out);
+  return std::make_unique<GpsDevice>(c, out, recorder);
 }
 
-std::unique_ptr<Device> make_mag_device(const NavdConfig& c, drv::Decoder& decoder, drv::SampleSink& out) {
+std::unique_ptr<Device> make_mag_device(const NavdConfig& c, drv::Decoder& decoder, drv::SampleSink& out,
+                                        drv::RecordSink* recorder) {
   const LinkConfig& l = c.devices.mag_link;
   const drv::MagDecoderConfig& m = c.devices.mag;
   const std::string what = "mag: " + where(l);
   switch (l.kind) {
     case LinkKind::Serial:
       return std::make_unique<StreamDevice<drv::SerialPort, drv::SerialConfig>>(what, serial_config(l, m.stream),
-                                                                              decoder, out);
+                                                                              decoder, out, recorder);
     case LinkKind::ModbusRtu:
     case LinkKind::ModbusTcp:
-      return register_device(what, l, m.stream, decoder, out,
+      return register_device(what, l, m.stream, decoder, out, recorder,
                              [layout = m.modbus](drv::ModbusClient& link, drv::Decoder& d, std::int64_t now) {
                                drv::poll_registers(link, layout.first_register, layout.channels, d, now);
                              });
     case LinkKind::Can:
       return std::make_unique<StreamDevice<drv::CanSocket, drv::CanConfig>>(what, can_config(l, m.stream), decoder,
-                                                                          out);
+                                                                          out, recorder);
     case LinkKind::None: break;
   }
   return nullptr;

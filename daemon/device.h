@@ -26,12 +26,20 @@ class Device {
   /// The transport's health: reopens so far, and whether the stream is stale.
   virtual std::uint64_t reconnects() const = 0;
   virtual bool stale(std::int64_t now_ns) const = 0;
+  /// The device's decoder, for the driver thread (mark_stale, counters).
+  virtual drv::Decoder& decoder() = 0;
+  /// Where the records' times come from, for the log once open ("" when
+  /// there is nothing to say): kernel timestamps or the read time.
+  virtual std::string clock_note() const { return {}; }
 };
 
 /// The live device of each configured link (kind None: none), decoding into
-/// `out`. The decoders belong to the caller and must outlive the devices.
-std::unique_ptr<Device> make_imu_device(const NavdConfig& c, drv::AdcImuDecoder& decoder, drv::SampleSink& out);
-std::unique_ptr<Device> make_gps_device(const NavdConfig& c, drv::SampleSink& out);
-std::unique_ptr<Device> make_mag_device(const NavdConfig& c, drv::Decoder& decoder, drv::SampleSink& out);
+/// `out`, every record first to `recorder` when not null. The decoders, the
+/// sink and the recorder belong to the caller and must outlive the devices.
+std::unique_ptr<Device> make_imu_device(const NavdConfig& c, drv::AdcImuDecoder& decoder, drv::SampleSink& out,
+                                        drv::RecordSink* recorder);
+std::unique_ptr<Device> make_gps_device(const NavdConfig& c, drv::SampleSink& out, drv::RecordSink* recorder);
+std::unique_ptr<Device> make_mag_device(const NavdConfig& c, drv::Decoder& decoder, drv::SampleSink& out,
+                                        drv::RecordSink* recorder);
 
 }  // namespace navd::daemon

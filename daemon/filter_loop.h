@@ -15,6 +15,7 @@
 #include "drivers/sample.h"
 #include "filter/ring_buffer.h"
 #include "runtime/feed_loop.h"
+#include "runtime/nav_report.h"
 
 namespace navd::daemon {
 
@@ -30,6 +31,14 @@ struct SensorQueues {
   SampleQueue<drv::MagReading> mag;
 };
 
+/// What the drained samples of one sensor say, for STATUS.
+struct ArrivalStats {
+  std::uint64_t count = 0;               // samples drained since start
+  std::int64_t last_arrival_ns = INT64_MIN;  // CLOCK_MONOTONIC stamp of the newest one's arrival
+  bool has_temperature = false;          // the newest one's sensor temperature
+  double temp_C = 0.0;
+};
+
 class FilterLoop {
  public:
   /// Throws std::invalid_argument for a config the Navigator rejects.
@@ -42,8 +51,13 @@ class FilterLoop {
   std::size_t tick();
 
   const runtime::FeedLoop& feed() const { return feed_; }
+  bool warm_start(const SensorErrors& e) { return feed_.warm_start(e); }
   /// Samples that could not wait for an IMU sample (staging full): counted.
   std::uint64_t staging_drops() const { return staging_drops_; }
+  const ArrivalStats& arrivals(drv::Source s) const { return arrivals_[static_cast<int>(s)]; }
+  /// GPS time at monotonic time t_ns, from the newest GPS sample that
+  /// carried the receiver's time (invalid before the first).
+  runtime::GpsTime gps_time_at(std::int64_t t_ns) const;
 
  private:
   SensorQueues& q_;
@@ -54,6 +68,10 @@ class FilterLoop {
   std::vector<drv::GpsReading> gps_batch_;
   std::vector<drv::MagReading> mag_batch_;
   std::uint64_t staging_drops_ = 0;
+  ArrivalStats arrivals_[3];
+  bool have_gps_time_ = false;
+  std::int64_t gps_minus_mono_ns_ = 0;
+  int leap_s_ = 18;
 };
 
 }  // namespace navd::daemon

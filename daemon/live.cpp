@@ -1,30 +1,26 @@
 #include "daemon/live.h"
 
 #include <signal.h>
-#include <sys/timerfd.h>
-#include <unistd.h>
+#include <time.h>
 
-#include <array>
-#include <atomic>
 #include <memory>
-#include <string>
+#include <sstream>
 #include <stdexcept>
-#include <thread>
+#include <string>
 #include <vector>
 
-#include "config/thermal_rule.h"
-#include "daemon/filter_loop.h"
+#include "daemon/filter_thread.h"
 #include "daemon/log.h"
-#include "daemon/notify.h"
+#include "daemon/realtime.h"
+#include "daemon/record_queue.h"
+#include "daemon/recorder.h"
 #include "daemon/sensor_thread.h"
-#include "daemon/udp_publisher.h"
 #include "drivers/imu/calibration_file.h"
-#include "drivers/transport/clock.h"
+#include "drivers/navlog/navlog_writer.h"
 #include "runtime/log_inputs.h"
 #include "runtime/magnetic_setup.h"
-#include "runtime/nmea_output.h"
 #include "runtime/sensor_set.h"
-#include "runtime/status_report.h"
+#include "runtime/state_file.h"
 
 namespace navd::daemon {
 namespace {
@@ -50,159 +46,132 @@ drv::ImuCalibration live_calibration(const NavdConfig& cfg) {
   return runtime::choose_calibration(cfg, "", "").calibration;
 }
 
-sigset_t stop_signals() {
+sigset_t handled_signals() {
   sigset_t s;
   sigemptyset(&s);
   sigaddset(&s, SIGTERM);
   sigaddset(&s, SIGINT);
+  sigaddset(&s, SIGHUP);
   return s;
 }
 
-template <class Q>
-runtime::QueueStatus queue_status(const char* name, const Q& q) {
-  return {name, static_cast<std::int64_t>(q.capacity()), static_cast<std::int64_t>(q.high_water()),
-          static_cast<std::int64_t>(q.drops())};
+// The navlog header of the recordings: the config and calibration in force.
+drv::navlog::Header recording_header(const NavdConfig& cfg, const drv::ImuCalibration& cal) {
+  std::ostringstream c;
+  drv::write_calibration(cal, c);
+  return drv::navlog::make_header("navd " NAVD_VERSION, to_toml(cfg), c.str());
 }
 
-// The filter thread's state: everything it touches is set up before it runs.
-class FilterThread {
- public:
-  FilterThread(const NavdConfig& cfg, const MagneticReference* ref, SensorQueues& q,
-               const std::vector<std::unique_ptr<SensorThread>>& sensors)
-      : cfg_(cfg),
-        layout_(cfg.filter.states),
-        q_(q),
-        sensors_(sensors),
-        pub_(cfg.output.udp),
-        loop_(cfg, ref, decoder_removes_thermal_bias(cfg.filter), sinks(), q),
-        period_ns_(s_to_ns(1.0 / cfg.filter.imu.rate_hz)),
-        watchdog_ns_(notify_.watchdog_timeout_ns() / 2) {
-    runtime::set_talker(nmea_cfg_, cfg.output.udp.nmea_talker.c_str());
-    for (const auto& t : sensors_) names_.push_back(t->device().name());
+// Warm start: the state file's sensor errors, or null (reported why).
+std::unique_ptr<SensorErrors> load_warm_start(const NavdConfig& cfg) {
+  const StateFileConfig& s = cfg.daemon.state;
+  if (s.file.empty()) return nullptr;
+  runtime::StateFileLoad r = runtime::load_state_file(s.file, StateLayout(cfg.filter.states), s.covariance_inflation);
+  if (!r.errors) {
+    log(r.problem == "missing" ? Priority::Notice : Priority::Warning,
+        "state file " + s.file + ": " + r.problem + "; ignored, a cold start");
+    return nullptr;
   }
+  log(Priority::Info, "state file " + s.file + ": warm start from " + std::to_string(r.errors->n) +
+                          " sensor-error states, covariance x " + std::to_string(s.covariance_inflation));
+  return std::make_unique<SensorErrors>(*r.errors);
+}
 
-  void start() { thread_ = std::thread([this] { run(); }); }
-  void stop() {
-    stop_ = true;
-    if (thread_.joinable()) thread_.join();
-    publish_status(drv::monotonic_ns());
-    notify_.stopping();
+void save_state(const NavdConfig& cfg, const SensorErrors& e) {
+  if (cfg.daemon.state.file.empty() || e.n == 0) return;
+  try {
+    runtime::save_state_file(cfg.daemon.state.file, e, StateLayout(cfg.filter.states));
+  } catch (const std::exception& ex) {
+    log(Priority::Warning, ex.what());
   }
-  const Notifier& notifier() const { return notify_; }
+}
 
- private:
-  runtime::FeedSinks sinks() {
-    runtime::FeedSinks s;
-    s.solution = [this](const Solution& sol) { publish(sol); };
-    return s;
-  }
-
-  void publish(const Solution& s) {
-    last_ = s;
-    have_solution_ = true;
-    const runtime::GpsTime t;  // GPS time of the solution: not yet carried from the decoder
-    if (pub_.due(UdpStream::Nav, s.t_ns))
-      if (const std::size_t n = runtime::encode_nav(s, t, cfg_.output.udp.device.c_str(), buf_.data(), buf_.size()))
-        pub_.send(UdpStream::Nav, buf_.data(), n);
-    if (pub_.due(UdpStream::Nmea, s.t_ns))
-      if (const std::size_t n = runtime::encode_nmea_sentences(s, t, nmea_cfg_, buf_.data(), buf_.size()))
-        pub_.send(UdpStream::Nmea, buf_.data(), n);
-  }
-
-  void publish_status(std::int64_t now) {
-    runtime::StatusReport& r = report_;
-    r.t_ns = now;
-    r.mode = loop_.feed().navigator().status();
-    r.filter = loop_.feed().navigator().counters();
-    r.n_sensors = 0;
-    for (const auto& st : sensors_) {
-      if (r.n_sensors == runtime::kMaxStatusSensors) break;
-      runtime::SensorStatus& s = r.sensors[r.n_sensors++];
-      s.name = names_[r.n_sensors - 1].c_str();
-      s.stale = st->health().stale;
-      s.reconnects = static_cast<std::int64_t>(st->health().reconnects);
+// SIGHUP: what can change live (docs/config.md) from the file again; a bad
+// file is logged with its file:line: key and changes nothing.
+void reload(const std::string& path, FilterThread& filter) {
+  try {
+    const NavdConfig c = load_config(path);
+    UdpPublisher::StreamTargets t = UdpPublisher::resolve(c.output.udp);
+    if (!filter.offer_streams(t)) {
+      log(Priority::Warning, "SIGHUP: the previous reload is not yet in force; try again");
+      return;
     }
-    r.n_queues = 3;
-    r.queues[0] = queue_status("imu", q_.imu);
-    r.queues[1] = queue_status("gps", q_.gps);
-    r.queues[2] = queue_status("mag", q_.mag);
-    if (have_solution_) runtime::set_sensor_errors(last_, layout_, r);
-    if (const std::size_t n = runtime::encode_status(r, cfg_.output.udp.device.c_str(), buf_.data(), buf_.size()))
-      pub_.send(UdpStream::Status, buf_.data(), n);
+    set_log_level(c.daemon.log_level);
+    log(Priority::Info, "SIGHUP: reloaded the outputs and the log level from " + path);
+  } catch (const std::exception& e) {
+    log(Priority::Error, std::string("SIGHUP: ") + e.what() + "; the old settings stay");
   }
+}
 
-  void run() {
-    const int tfd = timerfd_create(CLOCK_MONOTONIC, TFD_CLOEXEC);
-    const itimerspec spec{{0, period_ns_}, {0, period_ns_}};
-    timerfd_settime(tfd, 0, &spec, nullptr);
-    std::int64_t next_watchdog = 0;
-    while (!stop_) {
-      std::uint64_t expirations = 0;
-      if (read(tfd, &expirations, sizeof expirations) != sizeof expirations) continue;
-      loop_.tick();
-      const std::int64_t now = drv::monotonic_ns();
-      if (pub_.due(UdpStream::Status, now)) publish_status(now);
-      if (watchdog_ns_ > 0 && now >= next_watchdog) {
-        notify_.watchdog();
-        next_watchdog = now + watchdog_ns_;
-      }
-    }
-    close(tfd);
-  }
-
-  const NavdConfig& cfg_;
-  const StateLayout layout_;
-  SensorQueues& q_;
-  const std::vector<std::unique_ptr<SensorThread>>& sensors_;
-  Notifier notify_;
-  UdpPublisher pub_;
-  runtime::NmeaOutputConfig nmea_cfg_;
-  FilterLoop loop_;
-  std::array<char, 8192> buf_{};
-  runtime::StatusReport report_;
-  std::vector<std::string> names_;
-  Solution last_;
-  bool have_solution_ = false;
-  const long period_ns_;
-  const std::int64_t watchdog_ns_;  // half of systemd's WatchdogSec; 0: no watchdog
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
+struct Sensor {
+  std::unique_ptr<Device> device;
+  const char* thread_name;
+  const ThreadSettings* settings;
+  drv::Source source;
 };
 
 }  // namespace
 
 int run_live(const NavdConfig& cfg_in, const std::string& config_path) {
-  // Every thread inherits the mask: the stop signals reach only sigwait below.
-  const sigset_t stop = stop_signals();
-  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+  // Every thread inherits the mask: the signals reach only sigtimedwait below.
+  const sigset_t signals = handled_signals();
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  set_log_level(cfg_in.daemon.log_level);
+  lock_memory(cfg_in.daemon.threads.mlockall);
 
   const drv::ImuCalibration cal = live_calibration(cfg_in);
   const NavdConfig cfg = runtime::config_for_decoded(cfg_in, cal);
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off)
     ref = std::make_unique<MagneticReference>(runtime::magnetic_reference(cfg.filter));
-  runtime::SensorSet sensors(cfg.devices, cal);
+  runtime::SensorSet decoders(cfg.devices, cal);
   SensorQueues queues(QueueSizes{});
   QueueSink sink(queues);
 
+  const RecordingConfig& rec = cfg.daemon.recording;
+  const std::size_t rq = static_cast<std::size_t>(rec.queue_bytes);
+  RecordQueue record_queues[] = {RecordQueue(rec.enabled ? rq : 1), RecordQueue(rec.enabled ? rq : 1),
+                                 RecordQueue(rec.enabled ? rq : 1)};
+  const auto recorder_of = [&](int i) -> drv::RecordSink* { return rec.enabled ? &record_queues[i] : nullptr; };
+  const ThreadsConfig& th = cfg.daemon.threads;
+  Sensor sensors[] = {
+      {make_imu_device(cfg, decoders.imu(), sink, recorder_of(0)), "navd-imu", &th.imu, drv::Source::Imu},
+      {make_gps_device(cfg, sink, recorder_of(1)), "navd-gps", &th.gps, drv::Source::Gps},
+      {make_mag_device(cfg, decoders.mag(), sink, recorder_of(2)), "navd-mag", &th.mag, drv::Source::Mag}};
   std::vector<std::unique_ptr<SensorThread>> threads;
-  std::unique_ptr<Device> devices[] = {make_imu_device(cfg, sensors.imu(), sink), make_gps_device(cfg, sink),
-                                       make_mag_device(cfg, sensors.mag(), sink)};
-  for (auto& d : devices)
-    if (d) threads.push_back(std::make_unique<SensorThread>(std::move(d)));
+  std::vector<SensorView> views;
+  for (Sensor& s : sensors) {
+    if (!s.device) continue;
+    const std::string name = s.device->name();
+    threads.push_back(std::make_unique<SensorThread>(std::move(s.device), s.thread_name, *s.settings));
+    views.push_back({name, s.source, &threads.back()->health()});
+  }
   if (threads.empty()) throw std::runtime_error(config_path + ": no device has a link ([*.device] link)");
 
-  FilterThread filter(cfg, ref.get(), queues, threads);
+  Recorder recorder(rec, recording_header(cfg_in, cal), {&record_queues[0], &record_queues[1], &record_queues[2]});
+  const std::unique_ptr<SensorErrors> warm = load_warm_start(cfg);
+  FilterThread filter(cfg, ref.get(), queues, std::move(views), rec.enabled ? &recorder : nullptr, warm.get());
+  recorder.start(th.recorder);
   for (auto& t : threads) t->start();
-  filter.start();
+  filter.start(th.filter);
   filter.notifier().ready();
   log(Priority::Info, "running with " + std::to_string(threads.size()) + " sensors; config " + config_path);
 
+  // The main thread: signals, and between them the state file's saving.
+  const timespec wake{1, 0};
   int sig = 0;
-  sigwait(&stop, &sig);
+  for (;;) {
+    sig = sigtimedwait(&signals, nullptr, &wake);
+    if (sig == SIGTERM || sig == SIGINT) break;
+    if (sig == SIGHUP) reload(config_path, filter);
+    SensorErrors e;
+    if (filter.take_sensor_errors(e)) save_state(cfg, e);
+  }
   log(Priority::Info, std::string("stopping on ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"));
   for (auto& t : threads) t->stop();
   filter.stop();
+  recorder.stop();
+  save_state(cfg, filter.sensor_errors());
   return 0;
 }
 

@@ -2,19 +2,44 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <exception>
 
 #include "daemon/log.h"
+#include "daemon/realtime.h"
 #include "drivers/transport/backoff.h"
 #include "drivers/transport/clock.h"
 
 namespace navd::daemon {
+namespace {
 
-SensorThread::SensorThread(std::unique_ptr<Device> device) : device_(std::move(device)) {}
+constexpr const char* kDecodeErrorCounters[] = {
+    "checksum_errors", "length_errors", "malformed",   "truncated",   "bad_frames",
+    "bad_records",     "bad_replies",   "overlong",    "error_frames", "unparsed_packets",
+};
+// Counters are read this often, not every step: visiting them walks names.
+constexpr std::int64_t kCounterPeriod_ns = 200'000'000;
+
+}  // namespace
+
+std::uint64_t decode_error_count(const drv::Decoder& d) {
+  std::uint64_t n = 0;
+  d.visit_counters([&n](const char* name, std::uint64_t value) {
+    for (const char* c : kDecodeErrorCounters)
+      if (std::strcmp(name, c) == 0) n += value;
+  });
+  return n;
+}
+
+SensorThread::SensorThread(std::unique_ptr<Device> device, std::string thread_name, ThreadSettings settings)
+    : device_(std::move(device)), thread_name_(std::move(thread_name)), settings_(std::move(settings)) {}
 
 SensorThread::~SensorThread() { stop(); }
 
-void SensorThread::start() { thread_ = std::thread([this] { run(); }); }
+void SensorThread::start() {
+  thread_ = std::thread([this] { run(); });
+  apply_thread_settings(thread_.native_handle(), thread_name_, settings_);
+}
 
 void SensorThread::stop() {
   stop_ = true;
@@ -27,6 +52,8 @@ void SensorThread::open_with_backoff() {
     try {
       device_->open();
       log(Priority::Info, device_->name() + ": open");
+      if (const std::string note = device_->clock_note(); !note.empty())
+        log(Priority::Notice, device_->name() + ": " + note);
       return;
     } catch (const std::exception& e) {
       if (health_.open_failures++ == 0)
@@ -40,10 +67,33 @@ void SensorThread::open_with_backoff() {
 
 void SensorThread::run() {
   open_with_backoff();
+  // Stale until the first data: only a loss after data is news.
+  bool was_stale = true, had_data = false;
+  std::uint64_t reconnects = 0;
+  std::int64_t next_counters = 0;
   while (!stop_) {
     device_->step();
-    health_.stale = device_->stale(drv::monotonic_ns());
-    health_.reconnects = device_->reconnects();
+    const std::int64_t now = drv::monotonic_ns();
+    const bool stale = device_->stale(now);
+    if (stale && !was_stale) {
+      device_->decoder().mark_stale(now);
+      log(Priority::Warning, device_->name() + ": no data; the stream is stale");
+    }
+    if (!stale && was_stale) {
+      if (had_data) log(Priority::Notice, device_->name() + ": data again");
+      had_data = true;
+    }
+    was_stale = stale;
+    health_.stale = stale;
+    if (device_->reconnects() != reconnects) {
+      reconnects = device_->reconnects();
+      log(Priority::Notice, device_->name() + ": reconnected (" + std::to_string(reconnects) + " so far)");
+    }
+    health_.reconnects = reconnects;
+    if (now >= next_counters) {
+      health_.decode_errors = decode_error_count(device_->decoder());
+      next_counters = now + kCounterPeriod_ns;
+    }
   }
 }
 

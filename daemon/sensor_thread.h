@@ -1,14 +1,18 @@
 // One driver thread per configured sensor: it opens the device, retrying on
 // the transports' backoff while it is missing (reported once per outage, so
 // a sensor that is not there never stops the others), then steps it until
-// asked to stop. What the filter thread reports about it is kept in atomics.
+// asked to stop. When the transport's health turns stale the thread tells
+// the decoder (mark_stale), so that the next sample carries the flag. What
+// the filter thread reports about it is kept in atomics.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <thread>
 
+#include "config/daemon_config.h"
 #include "daemon/device.h"
 
 namespace navd::daemon {
@@ -17,15 +21,23 @@ struct SensorHealth {
   std::atomic<bool> stale{true};
   std::atomic<std::uint64_t> reconnects{0};
   std::atomic<std::uint64_t> open_failures{0};
+  std::atomic<std::uint64_t> decode_errors{0};  // decode_error_count() of its decoder
 };
+
+/// The sum of a decoder's counters that count bytes, frames or packets it
+/// could not decode (checksum, length, malformed, truncated, bad frames or
+/// replies, unparsed packets, error frames).
+std::uint64_t decode_error_count(const drv::Decoder& d);
 
 class SensorThread {
  public:
-  explicit SensorThread(std::unique_ptr<Device> device);
+  /// thread_name: up to 15 characters (navd-imu, navd-gps, navd-mag).
+  SensorThread(std::unique_ptr<Device> device, std::string thread_name, ThreadSettings settings);
   ~SensorThread();
   SensorThread(const SensorThread&) = delete;
   SensorThread& operator=(const SensorThread&) = delete;
 
+  /// Starts the thread and applies its real-time settings (refusals logged).
   void start();
   /// Asks the thread to stop and waits for it (at most one step, ~100 ms).
   void stop();
@@ -37,6 +49,8 @@ class SensorThread {
   void open_with_backoff();
 
   std::unique_ptr<Device> device_;
+  const std::string thread_name_;
+  const ThreadSettings settings_;
   SensorHealth health_;
   std::atomic<bool> stop_{false};
   std::thread thread_;

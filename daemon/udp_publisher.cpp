@@ -61,21 +61,30 @@ UdpPublisher::~UdpPublisher() {
   if (fd_ >= 0) close(fd_);
 }
 
-void UdpPublisher::set_streams(const UdpOutputConfig& c) {
+UdpPublisher::StreamTargets UdpPublisher::resolve(const UdpOutputConfig& c) {
   const UdpStreamConfig* cfg[kUdpStreamCount] = {&c.nav, &c.status, &c.nmea};
-  std::array<std::vector<sockaddr_in>, kUdpStreamCount> to;
+  StreamTargets t;
   for (int i = 0; i < kUdpStreamCount; ++i) {
     if (!(cfg[i]->rate_hz > 0.0))
       throw std::invalid_argument("UDP output: rate_hz must be > 0");
-    for (const std::string& d : cfg[i]->destinations) to[i].push_back(udp_address(d));
+    for (const std::string& d : cfg[i]->destinations) t[i].to.push_back(udp_address(d));
+    t[i].period_ns = s_to_ns(1.0 / cfg[i]->rate_hz);
   }
+  return t;
+}
+
+void UdpPublisher::take_streams(StreamTargets& t) {
   for (int i = 0; i < kUdpStreamCount; ++i) {
     Stream& s = streams_[i];
-    s.to = std::move(to[i]);
-    const std::int64_t period = s_to_ns(1.0 / cfg[i]->rate_hz);
-    if (period != s.period_ns) s.next_ns = INT64_MIN;
-    s.period_ns = period;
+    s.to.swap(t[i].to);
+    if (t[i].period_ns != s.period_ns) s.next_ns = INT64_MIN;
+    std::swap(s.period_ns, t[i].period_ns);
   }
+}
+
+void UdpPublisher::set_streams(const UdpOutputConfig& c) {
+  StreamTargets t = resolve(c);
+  take_streams(t);
 }
 
 bool UdpPublisher::due(UdpStream stream, std::int64_t t_ns) {

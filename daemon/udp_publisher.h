@@ -39,9 +39,23 @@ class UdpPublisher {
   UdpPublisher(const UdpPublisher&) = delete;
   UdpPublisher& operator=(const UdpPublisher&) = delete;
 
-  /// Takes new destinations and rates (SIGHUP). The multicast settings are
-  /// the socket's from start-up. Allocates: call it between ticks, from the
-  /// thread that sends.
+  /// The destinations and rates of `c`, resolved: what take_streams()
+  /// installs. Allocates; throws std::invalid_argument for a bad destination
+  /// or rate.
+  struct Targets {
+    std::vector<sockaddr_in> to;
+    std::int64_t period_ns = 0;
+  };
+  using StreamTargets = std::array<Targets, kUdpStreamCount>;
+  static StreamTargets resolve(const UdpOutputConfig& c);
+
+  /// Installs new destinations and rates (SIGHUP), swapping them with `t`,
+  /// which then holds the old ones (to be freed by the caller's thread):
+  /// does not allocate, so the filter thread can call it between ticks. A
+  /// stream whose rate changed is due at once. The multicast settings stay
+  /// the socket's from start-up.
+  void take_streams(StreamTargets& t);
+  /// resolve() and take_streams() in one; allocates.
   void set_streams(const UdpOutputConfig& c);
 
   /// Whether stream s is due at monotonic time t_ns by its rate; when it is,

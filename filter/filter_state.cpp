@@ -50,14 +50,30 @@ StateVector boxminus(const FilterState& a, const FilterState& b, const StateLayo
   return d;
 }
 
-void block_values(const FilterState& x, Block b, double* out) {
+namespace {
+// Every block active, so that each block's offset names it.
+const StateLayout& full_layout() {
   StateSelection all;
   all.accel_scale = all.accel_nonorth = all.gyro_scale = all.gyro_misalign = true;
   all.accel_temp = all.mag_bias = all.lever_arm = all.gps_time_offset = true;
   static const StateLayout full(all);
+  return full;
+}
+}  // namespace
+
+void block_values(const FilterState& x, Block b, double* out) {
+  const StateLayout& full = full_layout();
   for_each_additive(x, full, [&](int off, int size, const double* v) {
     if (off == full.at(b))
       for (int k = 0; k < size; ++k) out[k] = v[k];
+  });
+}
+
+void set_block_values(FilterState& x, Block b, const double* in) {
+  const StateLayout& full = full_layout();
+  for_each_additive(x, full, [&](int off, int size, double* v) {
+    if (off == full.at(b))
+      for (int k = 0; k < size; ++k) v[k] = in[k];
   });
 }
 

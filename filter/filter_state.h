@@ -29,6 +29,9 @@ StateVector boxminus(const FilterState& a, const FilterState& b, const StateLayo
 /// Attitude is not additive: asking for it writes nothing.
 void block_values(const FilterState& x, Block b, double* out);
 
+/// Every additive state of block b (block_size(b) values) of x from v.
+void set_block_values(FilterState& x, Block b, const double* v);
+
 /// Left Jacobian of SO(3): Exp(phi + e) ~= Exp(J_l(phi) e) Exp(phi).
 /// Barfoot, "State Estimation for Robotics", eq. 7.77.
 Eigen::Matrix3d so3_left_jacobian(const Eigen::Vector3d& phi);

@@ -56,6 +56,46 @@ Navigator::Navigator(const FilterConfig& cfg, const MagneticReference* mag_ref)
 
 Navigator::~Navigator() = default;
 
+SensorErrors Navigator::sensor_errors() const {
+  SensorErrors e;
+  if (!aligned_) return e;
+  e.n = L_.n() - kNavErrorStates;
+  StateVector all = StateVector::Zero(L_.n());
+  for (int b = static_cast<int>(Block::AccelBias); b < kBlockCount; ++b)
+    if (L_.has(static_cast<Block>(b))) block_values(x_, static_cast<Block>(b), all.data() + L_.at(static_cast<Block>(b)));
+  e.x = all.tail(e.n);
+  e.P = P_.bottomRightCorner(e.n, e.n);
+  return e;
+}
+
+bool Navigator::set_initial_sensor_errors(const SensorErrors& e) {
+  if (aligned_ || !usable(e, L_)) return false;
+  initial_errors_ = e;
+  return true;
+}
+
+void Navigator::apply_initial_sensor_errors() {
+  if (initial_errors_.n == 0) return;
+  const SensorErrors& e = initial_errors_;
+  const auto taken = [&](int i) {
+    return !(L_.has(Block::AccelTemp) && i >= L_.at(Block::AccelTemp) && i < L_.at(Block::AccelTemp) + 3);
+  };
+  StateVector all = StateVector::Zero(L_.n());
+  all.tail(e.n) = e.x;
+  for (int b = static_cast<int>(Block::AccelBias); b < kBlockCount; ++b) {
+    const Block blk = static_cast<Block>(b);
+    if (L_.has(blk) && blk != Block::AccelTemp) set_block_values(x_, blk, all.data() + L_.at(blk));
+  }
+  for (int i = kNavErrorStates; i < L_.n(); ++i) {
+    if (!taken(i)) continue;
+    for (int j = 0; j < L_.n(); ++j) {
+      const double v = j >= kNavErrorStates && taken(j) ? e.P(i - kNavErrorStates, j - kNavErrorStates) : 0.0;
+      P_(i, j) = v;
+      P_(j, i) = v;
+    }
+  }
+}
+
 void Navigator::push_imu(const ImuSample& s) {
   ++counters_.imu_samples;
   if (!s.w_ib_b_radps.allFinite() || !s.f_b_mps2.allFinite() ||
@@ -141,6 +181,7 @@ void Navigator::process_delayed(const ImuSample& s) {
       delay_.mag.pop();
     }
     if (aligner_.align(s.t_ns, x_, P_)) {
+      apply_initial_sensor_errors();
       aligned_ = true;
       corrected_ = true;
       prev_ = s;

@@ -23,6 +23,7 @@
 #include "filter/iekf.h"
 #include "filter/output_predictor.h"
 #include "filter/propagation.h"
+#include "filter/sensor_errors.h"
 #include "filter/solution.h"
 #include "filter/static_detector.h"
 
@@ -75,6 +76,16 @@ class Navigator {
   const FilterState& state() const { return x_; }
   const StateMatrix& covariance() const { return P_; }
 
+  /// The estimated sensor errors now (delayed horizon) with their
+  /// covariance, for a warm start of a later run; n = 0 while aligning.
+  SensorErrors sensor_errors() const;
+  /// Starts the next alignment's sensor errors from e (a warm start; the
+  /// caller inflates e.P) instead of zero with the config's initial sigmas.
+  /// The accelerometer temperature states are not taken: they start from
+  /// the sensors' readings, as always. False, and nothing changes, when e
+  /// is not usable() for this layout or the filter is already aligned.
+  bool set_initial_sensor_errors(const SensorErrors& e);
+
   /// Moves up to max pending update records (NIS log) to out; returns how many.
   int drain_updates(UpdateRecord* out, int max);
   void set_observer(LinearizationObserver* obs) { observer_ = obs; }
@@ -88,6 +99,7 @@ class Navigator {
   void reset_to_gps(const GpsSample& g);
   void record(std::int64_t t_ns, const UpdateStats& st);
   bool healthy() const;
+  void apply_initial_sensor_errors();
 
   FilterConfig cfg_;
   StateLayout L_;
@@ -105,6 +117,7 @@ class Navigator {
   ImuSample prev_;  // last sample processed by the delayed filter
   FilterState x_;
   StateMatrix P_;
+  SensorErrors initial_errors_;  // n = 0: none (cold start)
 
   earth::GravityCache gravity_;  // along the delayed filter's track
   OutputPredictor out_;          // at the newest sample

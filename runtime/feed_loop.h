@@ -44,6 +44,8 @@ class FeedLoop {
   void imu(const ImuSample& s);
 
   const Navigator& navigator() const { return nav_; }
+  /// Navigator::set_initial_sensor_errors (a warm start), before the first sample.
+  bool warm_start(const SensorErrors& e) { return nav_.set_initial_sensor_errors(e); }
   FeedResult result() const;
 
  private:

@@ -15,7 +15,7 @@ namespace navd::runtime {
 
 /// The version of the NAV and STATUS schemas (docs/status.md); every
 /// datagram carries it as "navd_schema".
-constexpr int kNavdSchema = 1;
+constexpr int kNavdSchema = 2;
 
 /// The two-sided 95 % quantile of a normal distribution: gpsd's ep* fields
 /// are 95 % bounds per axis, navd's sigma_* one sigma.

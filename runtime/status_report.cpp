@@ -62,16 +62,16 @@ void write_sensor_errors(JsonWriter& w, const StatusReport& r) {
 }
 
 void write_recorder(JsonWriter& w, const RecorderStatus& rec) {
-  w.begin_object("recorder").boolean("enabled", rec.enabled).string("file", rec.file);
-  w.integer("bytes", rec.bytes).integer("records_dropped", rec.records_dropped);
-  w.boolean("stopped_for_disk", rec.stopped_for_disk).end_object();
+  w.begin_object("recorder").string("state", rec.state).string("file", rec.file);
+  w.integer("bytes", rec.bytes).integer("drops", rec.drops).integer("rotations", rec.rotations).end_object();
 }
 
 void write_daemon(JsonWriter& w, const StatusReport& r) {
   const DaemonFigures& d = r.daemon;
   w.begin_object("daemon").number("uptime_s", r.uptime_s, 1).number("cpu_percent", d.cpu_percent, 2);
   w.number("latency_p50_ms", d.latency_p50_ms, 3).number("latency_p99_ms", d.latency_p99_ms, 3);
-  w.number("tick_jitter_p99_ms", d.tick_jitter_p99_ms, 3).end_object();
+  w.number("tick_jitter_p50_ms", d.tick_jitter_p50_ms, 3).number("tick_jitter_p99_ms", d.tick_jitter_p99_ms, 3);
+  w.end_object();
 }
 
 }  // namespace

@@ -43,17 +43,17 @@ struct SensorErrorStatus {
 };
 
 struct RecorderStatus {
-  bool enabled = false;
-  char file[256] = {};  // the navlog being written; empty when none
-  std::int64_t bytes = 0;
-  std::int64_t records_dropped = 0;
-  bool stopped_for_disk = false;  // the free-space guard stopped recording
+  const char* state = "off";  // off, recording, stopped_disk_full (the free-space guard), failed
+  char file[256] = {};        // the navlog being written or last written; empty when none
+  std::int64_t bytes = 0;     // written to every file of the run
+  std::int64_t drops = 0;     // records lost: queue full, or arriving while not recording
+  std::int64_t rotations = 0;
 };
 
 struct DaemonFigures {
   double cpu_percent = kUnknown;  // of one core, the whole process
   double latency_p50_ms = kUnknown, latency_p99_ms = kUnknown;  // newest IMU sample -> UDP send
-  double tick_jitter_p99_ms = kUnknown;  // filter tick lateness
+  double tick_jitter_p50_ms = kUnknown, tick_jitter_p99_ms = kUnknown;  // filter tick lateness
 };
 
 struct StatusReport {

@@ -22,6 +22,9 @@ GpsSample to_gps_sample(const GpsEpoch& e, std::int64_t t_valid_ns, const GpsDec
       c.default_sigma_h_m, c.default_sigma_h_m, c.default_sigma_up_m));
   s.sigma_v_mps = e.sigma_v_mps.value_or(c.default_sigma_v_mps);
   s.fix = e.fix;
+  s.has_gps_time = true;
+  s.gps_time_ns = e.gps_ns;
+  s.leap_s = e.leap_s;
   return s;
 }
 

@@ -33,6 +33,8 @@ class GpsSerialDriver {
   bool locked() const { return !hunt_ || hunter_.locked(); }
   bool setup_sent() const { return setup_sent_; }
   const gps::GpsDecoder& decoder() const { return decoder_; }
+  /// For the caller's thread, the one that calls poll(): mark_stale.
+  gps::GpsDecoder& decoder() { return decoder_; }
   const SerialPort& port() const { return port_; }
 
  private:

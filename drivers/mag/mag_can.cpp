@@ -2,6 +2,8 @@
 
 #include <linux/can.h>
 
+#include <cmath>
+
 #include "drivers/byte_order.h"
 
 namespace navd::drv {
@@ -75,13 +77,15 @@ void CanMagDecoder::feed(const RawRecord& r, SampleSink& out) {
     over_range_ = over_range_ || at_limit(a) || at_limit(b);
   } else {
     B_nT_.z() = a * mag_can::kLsb_nT;
+    const auto t = static_cast<std::int16_t>(get_le<std::uint16_t>(f->data + 5));
+    temp_C_ = t == mag_can::kNoTemperature ? std::nan("") : t * mag_can::kTempLsb_C;
     over_range_ = over_range_ || at_limit(a) || (f->data[7] & mag_can::kStatusOverRange);
   }
   if (!have_[0] || !have_[1]) return;
   have_[0] = have_[1] = false;
   if (!output_.accept_counter(seq)) return;
   const std::uint32_t flags = (over_range_ ? kSaturated : 0u) | output_.range_flags(B_nT_);
-  output_.emit(out, B_nT_, t_first_ns_, r.t_ns, flags);
+  output_.emit(out, B_nT_, temp_C_, t_first_ns_, r.t_ns, flags);
 }
 
 void CanMagDecoder::drop_pending() {

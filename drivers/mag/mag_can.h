@@ -53,6 +53,7 @@ class CanMagDecoder : public Decoder {
   std::uint16_t pending_seq_ = 0;
   std::int64_t t_first_ns_ = 0;
   Eigen::Vector3d B_nT_ = Eigen::Vector3d::Zero();
+  double temp_C_ = 0.0;  // of the pending pair's second frame; NaN: none
   bool over_range_ = false;
   std::uint64_t frames_ = 0, incomplete_ = 0, out_of_order_ = 0, repeated_frames_ = 0,
                 bad_frames_ = 0, other_ids_ = 0, error_frames_ = 0, ignored_records_ = 0;

@@ -28,13 +28,17 @@ struct MagSerialLayout {
 struct MagModbusLayout {
   int unit = 1;
   int first_register = 0;  // the X channel; Y, Z (and temperature) follow
-  int channels = 3;        // 3: X Y Z; 4: X Y Z temperature (read, not handed on)
+  int channels = 3;        // 3: X Y Z; 4: X Y Z temperature
   MagAdcCoding coding = MagAdcCoding::TwosComplement;
   double full_scale_V = 10.0;  // volts = counts * full_scale_V / 32768
   // nT = scale_nT_per_V * volts + offset_nT, per axis: the sensor's data sheet
   // (a +-10 V, +-100 uT fluxgate: 10000 nT/V), not the vehicle's iron.
   Eigen::Vector3d scale_nT_per_V = Eigen::Vector3d::Constant(10000.0);
   Eigen::Vector3d offset_nT = Eigen::Vector3d::Zero();
+  // The fourth channel: degC = temperature_C_per_V * volts + temperature_offset_C
+  // (the sensor's temperature output; 100 degC/V is 10 mV/degC).
+  double temperature_C_per_V = 100.0;
+  double temperature_offset_C = 0.0;
   double poll_rate_hz = 20.0;  // the module has no buffer: one block per poll
 };
 

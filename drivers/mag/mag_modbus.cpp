@@ -1,6 +1,7 @@
 #include "drivers/mag/mag_modbus.h"
 
 #include <array>
+#include <cmath>
 
 namespace navd::drv {
 namespace {
@@ -19,6 +20,12 @@ const MagDecoderConfig& checked(const MagDecoderConfig& c) {
 ModbusMagDecoder::ModbusMagDecoder(const MagDecoderConfig& c)
     : stream_(checked(c).stream), layout_(c.modbus), output_(c) {}
 
+double ModbusMagDecoder::volts(std::uint16_t reg) const {
+  const int counts = layout_.coding == MagAdcCoding::OffsetBinary ? static_cast<int>(reg) - 32768
+                                                                  : static_cast<std::int16_t>(reg);
+  return counts * layout_.full_scale_V / 32768.0;
+}
+
 Eigen::Vector3d ModbusMagDecoder::field_nT(const std::uint16_t* regs, bool& saturated) const {
   const bool offset = layout_.coding == MagAdcCoding::OffsetBinary;
   // The rails: -32768 / 32767 two's complement, 0 / 65535 offset binary.
@@ -26,10 +33,7 @@ Eigen::Vector3d ModbusMagDecoder::field_nT(const std::uint16_t* regs, bool& satu
   Eigen::Vector3d B;
   saturated = false;
   for (int i = 0; i < 3; ++i) {
-    const int counts =
-        offset ? static_cast<int>(regs[i]) - 32768 : static_cast<std::int16_t>(regs[i]);
-    const double volts = counts * layout_.full_scale_V / 32768.0;
-    B[i] = layout_.scale_nT_per_V[i] * volts + layout_.offset_nT[i];
+    B[i] = layout_.scale_nT_per_V[i] * volts(regs[i]) + layout_.offset_nT[i];
     saturated = saturated || regs[i] == lo || regs[i] == hi;
   }
   return B;
@@ -51,7 +55,10 @@ void ModbusMagDecoder::feed(const RawRecord& r, SampleSink& out) {
   std::array<std::uint16_t, 3> regs{b->reg(0), b->reg(1), b->reg(2)};
   bool saturated = false;
   const Eigen::Vector3d B = field_nT(regs.data(), saturated);
-  output_.emit(out, B, r.t_ns, r.t_ns, saturated ? kSaturated : 0u);
+  const double temp_C = layout_.channels == 4 ? layout_.temperature_C_per_V * volts(b->reg(3)) +
+                                                    layout_.temperature_offset_C
+                                              : std::nan("");
+  output_.emit(out, B, temp_C, r.t_ns, r.t_ns, saturated ? kSaturated : 0u);
 }
 
 void ModbusMagDecoder::mark_stale(std::int64_t) { output_.mark_stale(); }

@@ -34,6 +34,7 @@ class ModbusMagDecoder : public Decoder {
  private:
   // The field of one block (X, Y, Z first), in nT; `saturated` when an axis
   // channel sits at a rail.
+  double volts(std::uint16_t reg) const;
   Eigen::Vector3d field_nT(const std::uint16_t* regs, bool& saturated) const;
 
   std::uint16_t stream_;

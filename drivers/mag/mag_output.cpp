@@ -1,5 +1,7 @@
 #include "drivers/mag/mag_output.h"
 
+#include <cmath>
+
 namespace navd::drv {
 
 MagOutput::MagOutput(const MagDecoderConfig& c)
@@ -19,7 +21,7 @@ std::uint32_t MagOutput::range_flags(const Eigen::Vector3d& B_m_nT) const {
   return B_m_nT.cwiseAbs().maxCoeff() >= range_nT_ ? kSaturated : 0u;
 }
 
-void MagOutput::emit(SampleSink& out, const Eigen::Vector3d& B_m_nT, std::int64_t t_ref_ns,
+void MagOutput::emit(SampleSink& out, const Eigen::Vector3d& B_m_nT, double temp_C, std::int64_t t_ref_ns,
                      std::int64_t t_arrival_ns, std::uint32_t flags) {
   MagReading r;
   r.meta.source = Source::Mag;
@@ -30,6 +32,8 @@ void MagOutput::emit(SampleSink& out, const Eigen::Vector3d& B_m_nT, std::int64_
   r.meta.flags = flags | (stale_ ? kStale : 0u);
   r.payload.t_ns = r.meta.t_valid_ns;
   r.payload.B_m_nT = B_m_nT;
+  r.payload.has_temperature = !std::isnan(temp_C);
+  r.payload.temp_C = r.payload.has_temperature ? temp_C : 0.0;
   stale_ = false;
   if (r.meta.flags & kSaturated) ++saturated_;
   if (r.meta.flags & kStale) ++stale_samples_;

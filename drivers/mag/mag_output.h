@@ -24,8 +24,9 @@ class MagOutput {
   /// kSaturated when a component is at or beyond the configured range.
   std::uint32_t range_flags(const Eigen::Vector3d& B_m_nT) const;
 
-  /// Hands on B_m_nT, valid at t_ref_ns minus the configured latency.
-  void emit(SampleSink& out, const Eigen::Vector3d& B_m_nT, std::int64_t t_ref_ns,
+  /// Hands on B_m_nT, valid at t_ref_ns minus the configured latency, with
+  /// the sensor's temperature temp_C (NaN: the frame had none).
+  void emit(SampleSink& out, const Eigen::Vector3d& B_m_nT, double temp_C, std::int64_t t_ref_ns,
             std::int64_t t_arrival_ns, std::uint32_t flags);
 
   /// "samples", "saturated", "stale", then the sequence's counters where the

@@ -100,7 +100,7 @@ void SerialMagDecoder::finish_frame(std::int64_t t_arrival_ns, SampleSink& out) 
   }
   ++frames_;
   if (!output_.accept_counter(f.seq)) return;
-  output_.emit(out, f.B_m_nT, t_first_ns_, t_arrival_ns, output_.range_flags(f.B_m_nT));
+  output_.emit(out, f.B_m_nT, f.has_temperature ? f.temp_C : std::nan(""), t_first_ns_, t_arrival_ns, output_.range_flags(f.B_m_nT));
 }
 
 void SerialMagDecoder::mark_stale(std::int64_t) {

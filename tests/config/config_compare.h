@@ -68,6 +68,7 @@ class ConfigDiff {
     eq("output.nis_log", a.output.nis_log, b.output.nis_log);
     compare_udp(a.output.udp, b.output.udp);
     compare_devices(a.devices, b.devices);
+    compare_daemon(a.daemon, b.daemon);
   }
 
   /// Names of the members that differ.
@@ -82,6 +83,20 @@ class ConfigDiff {
     NAVD_EQ(status.rate_hz), NAVD_EQ(nmea.destinations), NAVD_EQ(nmea.rate_hz);
     NAVD_EQ(multicast_ttl), NAVD_EQ(multicast_loop), NAVD_EQ(multicast_interface);
     NAVD_EQ(device), NAVD_EQ(nmea_talker);
+#undef NAVD_EQ
+  }
+
+  void compare_daemon(const DaemonConfig& x, const DaemonConfig& y) {
+#define NAVD_EQ(m) eq("daemon." #m, x.m, y.m)
+#define NAVD_THREAD(t) NAVD_EQ(threads.t.priority), NAVD_EQ(threads.t.cpus)
+    NAVD_EQ(threads.mlockall);
+    NAVD_THREAD(filter), NAVD_THREAD(imu), NAVD_THREAD(gps), NAVD_THREAD(mag), NAVD_THREAD(recorder);
+    NAVD_EQ(recording.enabled), NAVD_EQ(recording.directory), NAVD_EQ(recording.flush_interval_s);
+    NAVD_EQ(recording.max_file_bytes), NAVD_EQ(recording.max_file_s), NAVD_EQ(recording.min_free_bytes);
+    NAVD_EQ(recording.queue_bytes);
+    NAVD_EQ(state.file), NAVD_EQ(state.save_interval_s), NAVD_EQ(state.covariance_inflation);
+    NAVD_EQ(log_level);
+#undef NAVD_THREAD
 #undef NAVD_EQ
   }
 
@@ -115,7 +130,8 @@ class ConfigDiff {
     NAVD_EQ(mag.transport), NAVD_EQ(mag.stream), NAVD_EQ(mag.latency_ns), NAVD_EQ(mag.range_nT);
     NAVD_EQ(mag.modbus.first_register), NAVD_EQ(mag.modbus.channels), NAVD_EQ(mag.modbus.coding);
     NAVD_EQ(mag.modbus.full_scale_V), NAVD_EQ(mag.modbus.scale_nT_per_V);
-    NAVD_EQ(mag.modbus.offset_nT), NAVD_EQ(mag.can.base_id), NAVD_EQ(mag.can.extended);
+    NAVD_EQ(mag.modbus.offset_nT), NAVD_EQ(mag.modbus.temperature_C_per_V);
+    NAVD_EQ(mag.modbus.temperature_offset_C), NAVD_EQ(mag.can.base_id), NAVD_EQ(mag.can.extended);
 #undef NAVD_EDGE
 #undef NAVD_LINK
 #undef NAVD_EQ

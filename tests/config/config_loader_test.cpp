@@ -129,6 +129,8 @@ void set_non_default(DevicesConfig& d) {
   mag.modbus.coding = drv::MagAdcCoding::OffsetBinary;
   mag.modbus.full_scale_V = 5.0;
   mag.modbus.scale_nT_per_V = {20000.0, 20000.5, 19999.5};
+  mag.modbus.temperature_C_per_V = 50.0;
+  mag.modbus.temperature_offset_C = -2.5;
   mag.modbus.offset_nT = {10.0, -20.0, 30.5};
   mag.can.base_id = 0x18ff0010;
   mag.can.extended = true;
@@ -229,6 +231,16 @@ NavdConfig non_default() {
   u.device = "van-7";
   u.nmea_talker = "IN";
   set_non_default(c.devices);
+  DaemonConfig& d = c.daemon;
+  d.threads.mlockall = true;
+  d.threads.filter = {40, {1}};
+  d.threads.imu = {45, {0, 1}};
+  d.threads.gps = {30, {2}};
+  d.threads.mag = {35, {3}};
+  d.threads.recorder = {1, {0}};
+  d.recording = {true, "/data/rec", 2.5, 1 << 20, 600.0, 1 << 24, 1 << 16};
+  d.state = {"/srv/navd/state", 30.0, 9.0};
+  d.log_level = LogLevel::Debug;
   return c;
 }
 

@@ -84,6 +84,10 @@ TEST(GpsDecoder, UbxWithPpsGivesExactTimesOfValidity) {
     EXPECT_NEAR(r.payload.sigma_r_n_m.z(), 0.034, 1e-3);
     EXPECT_NEAR(r.payload.sigma_v_mps, 0.03, 1e-3);
     EXPECT_EQ(r.payload.fix, GpsFix::RtkFixed);
+    // The receiver's own time of validity, carried for NAV's time.
+    EXPECT_TRUE(r.payload.has_gps_time);
+    EXPECT_EQ(r.payload.gps_time_ns, gps0 + static_cast<std::int64_t>(k) * 100'000'000);
+    EXPECT_EQ(r.payload.leap_s, e.leap_s);
   }
   EXPECT_TRUE(dec.clock().pps_in_use());
 }

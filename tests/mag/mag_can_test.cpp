@@ -196,3 +196,27 @@ TEST(CanMag, OverRangeStatusRawLimitsAndConfiguredRangeAreSaturated) {
 
 }  // namespace
 }  // namespace navd::drv
+
+namespace navd::drv {
+namespace {
+
+TEST(CanMag, CarriesTheSecondFrameTemperatureAndNoneForItsNoValueCode) {
+  // Temperature 0x0834 = 2100 * 0.01 = 21.00 degC, then -32768: none.
+  const std::uint8_t f0[8] = {0x34, 0x12, 0x40, 0x42, 0x0F, 0xFF, 0xFF, 0xFF};
+  const std::uint8_t f1[8] = {0x34, 0x12, 0x60, 0x79, 0xFE, 0x34, 0x08, 0x00};
+  const std::uint8_t g0[8] = {0x35, 0x12, 0x40, 0x42, 0x0F, 0xFF, 0xFF, 0xFF};
+  const std::uint8_t g1[8] = {0x35, 0x12, 0x60, 0x79, 0xFE, 0x00, 0x80, 0x00};
+  Bench b;
+  std::vector<std::uint8_t> p;
+  for (const auto& [id, f] : {std::pair{kBase, f0}, {kBase + 1, f1}, {kBase, g0}, {kBase + 1, g1}}) {
+    encode_can(id, f, 8, 0, p);
+    b.feed(p);
+  }
+  ASSERT_EQ(b.sink.out.size(), 2u);
+  EXPECT_TRUE(b.sink.out[0].payload.has_temperature);
+  EXPECT_NEAR(b.sink.out[0].payload.temp_C, 21.0, 1e-12);
+  EXPECT_FALSE(b.sink.out[1].payload.has_temperature);
+}
+
+}  // namespace
+}  // namespace navd::drv

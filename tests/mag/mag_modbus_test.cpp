@@ -132,3 +132,24 @@ TEST(ModbusMag, TimesAndStale) {
 
 }  // namespace
 }  // namespace navd::drv
+
+namespace navd::drv {
+namespace {
+
+TEST(ModbusMag, FourthChannelIsTheTemperatureThreeChannelsHaveNone) {
+  MagDecoderConfig c = modbus_config();
+  c.modbus.channels = 4;
+  c.modbus.temperature_C_per_V = 100.0;
+  c.modbus.temperature_offset_C = -10.0;
+  // 0.25 V on the fourth channel (819.2 counts of 10 V / 32768): 100 * 0.25 - 10 = 15 degC.
+  const auto out = decode(c, block({0, 0, 0, 819}));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(out[0].payload.has_temperature);
+  EXPECT_NEAR(out[0].payload.temp_C, 100.0 * 819 * 10.0 / 32768.0 - 10.0, 1e-12);
+  const auto three = decode(modbus_config(), block({0, 0, 0}));
+  ASSERT_EQ(three.size(), 1u);
+  EXPECT_FALSE(three[0].payload.has_temperature);
+}
+
+}  // namespace
+}  // namespace navd::drv

@@ -373,3 +373,17 @@ TEST(SerialMagDecoder, RecordsOfOtherStreamsOrKindsAreIgnored) {
 
 }  // namespace
 }  // namespace navd::drv
+
+namespace navd::drv {
+namespace {
+
+TEST(SerialMagDecoder, CarriesTheFrameTemperatureAndNoneWhenTheFieldIsEmpty) {
+  const Fed f = feed(frame(1) + with_crc("MAGXYZ,2,0,0,0,"));
+  ASSERT_EQ(f.out.size(), 2u);
+  EXPECT_TRUE(f.out[0].payload.has_temperature);
+  EXPECT_DOUBLE_EQ(f.out[0].payload.temp_C, 20.5);
+  EXPECT_FALSE(f.out[1].payload.has_temperature);
+}
+
+}  // namespace
+}  // namespace navd::drv

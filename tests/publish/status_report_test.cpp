@@ -41,12 +41,12 @@ StatusReport filled_report() {
   r.filter.iterations = 777;
   r.filter.fused[static_cast<int>(MeasType::GpsPos)] = 41;
   r.filter.rejected[static_cast<int>(MeasType::MagVector)] = 5;
-  r.recorder.enabled = true;
+  r.recorder.state = "stopped_disk_full";
   std::strcpy(r.recorder.file, "/var/lib/navd/rec/drive-0001.navlog");
   r.recorder.bytes = 123456789;
-  r.recorder.records_dropped = 4;
-  r.recorder.stopped_for_disk = true;
-  r.daemon = {1.25, 0.8, 4.75, 0.31};
+  r.recorder.drops = 4;
+  r.recorder.rotations = 3;
+  r.daemon = {1.25, 0.8, 4.75, 0.12, 0.31};
   return r;
 }
 
@@ -76,14 +76,15 @@ TEST(StatusReport, SensorsQueuesRecorderAndDaemonFigures) {
   EXPECT_EQ(j["filter"]["fused"]["gps_pos"], 41);
   EXPECT_EQ(j["filter"]["rejected"]["mag"], 5);
   EXPECT_EQ(j["filter"]["fused"].size(), static_cast<std::size_t>(kMeasTypeCount));
-  EXPECT_EQ(j["recorder"]["enabled"], true);
+  EXPECT_EQ(j["recorder"]["state"], "stopped_disk_full");
   EXPECT_EQ(j["recorder"]["file"], "/var/lib/navd/rec/drive-0001.navlog");
   EXPECT_EQ(j["recorder"]["bytes"], 123456789);
-  EXPECT_EQ(j["recorder"]["records_dropped"], 4);
-  EXPECT_EQ(j["recorder"]["stopped_for_disk"], true);
+  EXPECT_EQ(j["recorder"]["drops"], 4);
+  EXPECT_EQ(j["recorder"]["rotations"], 3);
   EXPECT_EQ(j["daemon"]["cpu_percent"].get<double>(), 1.25);
   EXPECT_EQ(j["daemon"]["latency_p50_ms"].get<double>(), 0.8);
   EXPECT_EQ(j["daemon"]["latency_p99_ms"].get<double>(), 4.75);
+  EXPECT_EQ(j["daemon"]["tick_jitter_p50_ms"].get<double>(), 0.12);
   EXPECT_EQ(j["daemon"]["tick_jitter_p99_ms"].get<double>(), 0.31);
   EXPECT_EQ(j["daemon"]["uptime_s"].get<double>(), 42.0);
 }

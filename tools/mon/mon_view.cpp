@@ -116,9 +116,8 @@ void status_lines(Lines& L, const json& s) {
     errors.push_back(field(e, "name") + " " + field(e, "value", -4) + "+-" + field(e, "sigma", -2));
   L.add_wrapped("Errors   ", errors);
   const json r = s.value("recorder", json::object());
-  L.add("Recorder  " + std::string(r.value("enabled", false) ? "on " : "off ") + field(r, "file") +
-        "  bytes " + field(r, "bytes") + "  dropped " + field(r, "records_dropped") +
-        (r.value("stopped_for_disk", false) ? "  STOPPED: disk full" : ""));
+  L.add("Recorder  " + field(r, "state") + " " + field(r, "file") + "  bytes " + field(r, "bytes") +
+        "  dropped " + field(r, "drops") + "  rotations " + field(r, "rotations"));
   const json d = s.value("daemon", json::object());
   L.add("Daemon    cpu " + field(d, "cpu_percent", 2) + " %  latency p50 " +
         field(d, "latency_p50_ms") + " p99 " + field(d, "latency_p99_ms") + " ms  jitter p99 " +

@@ -1,0 +1,376 @@
+// navd live as a process, against real devices: the van drive played by
+// `navtool replay` over ptys (GPS, fluxgate) and a Modbus TCP server on
+// 127.0.0.1 (the ADC card), navd's UDP streams received on 127.0.0.1.
+//   - recording: the recorder writes a navlog that `navd --replay` processes;
+//     STATUS shows the recorder, the per-sensor rates and ages and the
+//     daemon's figures; the state file is written at stop and warm-starts
+//     the next run;
+//   - SIGHUP: a new NAV rate in the file changes the datagram rate; a bad
+//     file is logged with file:line: key and the old rate stays;
+//   - the free-space guard stops recording with its state in STATUS while
+//     navigation goes on;
+//   - real-time settings: SCHED_FIFO and the affinity as configured, read
+//     back from /proc; refusals logged once, navd runs on.
+#include <fcntl.h>
+#include <pty.h>
+#include <signal.h>
+#include <sys/statvfs.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <thread>
+
+#include "config/config_loader.h"
+#include "runtime/state_file.h"
+#include "tests/publish/udp_socket.h"
+#include "tests/support/file_bytes.h"
+#include "tests/support/process.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/van_drive.h"
+
+namespace navd::test {
+namespace {
+
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+pid_t spawn(const std::string& command) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Stops a process (SIGTERM) and returns its exit status, -1 when it did not exit.
+int stop(pid_t pid, double* seconds = nullptr) {
+  const auto t0 = Clock::now();
+  kill(pid, SIGTERM);
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  if (seconds) *seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+bool running(pid_t pid) {
+  int status = 0;
+  return waitpid(pid, &status, WNOHANG) == 0;
+}
+
+// `navtool replay` of the van drive onto ptys and a Modbus TCP server, and
+// a navd config that reaches them.
+class ReplayRig {
+ public:
+  ReplayRig() {
+    const std::string out = dir.file("replay.out");
+    replay_ = spawn(std::string(NAVD_BINARY_DIR) + "/tools/navtool replay " + van_drive_dir() + "/raw.navlog" +
+                    " --gps-pty " + dir.file("gps") + " --mag-pty " + dir.file("mag") + " --imu-tcp 0 --delay 1 > " +
+                    out + " 2>&1");
+    const std::regex tcp("modbus tcp 127[.]0[.]0[.]1:([0-9]+)");
+    for (const auto end = Clock::now() + std::chrono::seconds(20); Clock::now() < end && port_ == 0;) {
+      std::smatch m;
+      const std::string text = read_file(out);
+      if (std::regex_search(text, m, tcp) && std::filesystem::exists(dir.file("mag"))) port_ = std::stoi(m[1]);
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (port_ == 0) throw std::runtime_error("navtool replay did not start: " + read_file(out));
+    cfg = load_config(van_drive_dir() + "/navd.toml");
+    cfg.devices.imu_link.host = "127.0.0.1";
+    cfg.devices.imu_link.port = port_;
+    cfg.devices.gps_link.path = dir.file("gps");
+    cfg.devices.mag_link.path = dir.file("mag");
+    cfg.devices.imu_data_ready.enabled = false;
+    cfg.devices.gps_pps.enabled = false;
+    cfg.devices.imu_calibration_file = van_drive_dir() + "/calibration.toml";
+    cfg.output.udp.nav = {{nav.address()}, 10.0};
+    cfg.output.udp.status = {{status.address()}, 2.0};
+    cfg.output.udp.nmea.destinations.clear();
+    cfg.daemon.state.file = dir.file("state");
+    cfg.daemon.recording.directory = dir.path();
+  }
+  ~ReplayRig() {
+    if (navd_ > 0 && running(navd_)) stop(navd_);
+    stop(replay_);
+  }
+
+  /// Writes cfg and starts navd on it.
+  void start_navd() {
+    drain_nav();
+    write_config();
+    navd_ = spawn(std::string(NAVD_BINARY_DIR) + "/daemon/navd --config " + config() + " 2>>" + log());
+  }
+  void write_config() const { std::ofstream(config()) << to_toml(cfg); }
+  /// The next NAV datagram with a solution (not aligning), within `seconds`.
+  json wait_for_navigation(double seconds) {
+    for (const auto end = Clock::now() + std::chrono::duration<double>(seconds); Clock::now() < end;) {
+      const std::string d = nav.receive(200);
+      if (!d.empty() && json::parse(d)["navd_mode"] != "aligning") return json::parse(d);
+    }
+    return {};
+  }
+  /// NAV datagrams received in `seconds`.
+  int count_nav(double seconds) {
+    int n = 0;
+    for (const auto end = Clock::now() + std::chrono::duration<double>(seconds); Clock::now() < end;)
+      if (!nav.receive(50).empty()) ++n;
+    return n;
+  }
+  /// The next STATUS sent from now on.
+  json next_status() {
+    while (!status.receive(0).empty()) {
+    }
+    const std::string d = status.receive(2000);
+    return d.empty() ? json() : json::parse(d);
+  }
+  void drain_nav() {
+    while (!nav.receive(0).empty()) {
+    }
+  }
+
+  std::string config() const { return dir.file("navd.toml"); }
+  std::string log() const { return dir.file("navd.log"); }
+  pid_t navd() const { return navd_; }
+
+  TempDir dir;
+  LoopbackReceiver nav, status;
+  NavdConfig cfg;
+
+ private:
+  pid_t replay_ = -1, navd_ = -1;
+  int port_ = 0;
+};
+
+std::string recorded_file(const std::string& dir) {
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".navlog") return e.path().string();
+  return "";
+}
+
+TEST(NavdRecorder, LiveRunRecordsANavlogThatReplaysAndStatusReportsItAndTheSensors) {
+  ReplayRig rig;
+  rig.cfg.daemon.recording.enabled = true;
+  rig.cfg.daemon.recording.flush_interval_s = 0.5;
+  rig.cfg.daemon.recording.min_free_bytes = 0;
+  rig.start_navd();
+  ASSERT_FALSE(rig.wait_for_navigation(60.0).empty()) << read_file(rig.log());
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  const json s = rig.next_status();
+  ASSERT_FALSE(s.is_null()) << read_file(rig.log());
+  EXPECT_EQ(s["navd_schema"], 2);
+  // The recorder.
+  const json& rec = s["recorder"];
+  EXPECT_EQ(rec["state"], "recording") << s.dump();
+  EXPECT_EQ(rec["file"].get<std::string>(), recorded_file(rig.dir.path()));
+  EXPECT_GT(rec["bytes"].get<std::int64_t>(), 100000);
+  EXPECT_EQ(rec["drops"], 0);
+  // The sensors: measured rates and ages (the card read at its poll rate, 200 Hz of scans).
+  ASSERT_EQ(s["sensors"].size(), 3u) << s.dump();
+  const double imu_rate = s["sensors"][0]["rate_hz"], gps_rate = s["sensors"][1]["rate_hz"];
+  EXPECT_NEAR(imu_rate, rig.cfg.filter.imu.rate_hz, 0.2 * rig.cfg.filter.imu.rate_hz) << s.dump();
+  EXPECT_NEAR(gps_rate, 10.0, 3.0) << s.dump();
+  for (const json& sensor : s["sensors"]) {
+    EXPECT_LT(sensor["age_s"].get<double>(), 0.5) << sensor.dump();
+    EXPECT_EQ(sensor["stale"], false) << sensor.dump();
+  }
+  // The daemon's figures.
+  const json& d = s["daemon"];
+  for (const char* k : {"cpu_percent", "latency_p50_ms", "latency_p99_ms", "tick_jitter_p50_ms", "tick_jitter_p99_ms"})
+    EXPECT_TRUE(d[k].is_number()) << k << ": " << d.dump();
+  EXPECT_GT(d["cpu_percent"].get<double>(), 0.0);
+  EXPECT_LT(d["latency_p50_ms"].get<double>(), 20.0);
+  // GPS time in NAV.
+  const json n = rig.wait_for_navigation(2.0);
+  ASSERT_TRUE(n["time"].is_string()) << n.dump();
+  EXPECT_EQ(n["time"].get<std::string>().size(), 24u) << n.dump();
+  EXPECT_EQ(n["leapseconds"], 18);
+
+  double stop_s = 0.0;
+  EXPECT_EQ(stop(rig.navd(), &stop_s), 0) << read_file(rig.log());
+  EXPECT_LT(stop_s, 1.0);
+  // The state file is written at stop and holds the run's sensor errors.
+  const runtime::StateFileLoad state = runtime::load_state_file(rig.cfg.daemon.state.file,
+                                                                StateLayout(rig.cfg.filter.states), 1.0);
+  EXPECT_TRUE(state.errors) << state.problem;
+
+  // The recording replays.
+  const std::string navlog = recorded_file(rig.dir.path());
+  const CommandResult r = navd("--config " + rig.config() + " --replay " + navlog + " --output " + rig.dir.file("a.csv"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  const std::smatch m = [&] {
+    std::smatch x;
+    std::regex_search(r.output, x, std::regex("solutions: ([0-9]+)"));
+    return x;
+  }();
+  ASSERT_FALSE(m.empty()) << r.output;
+  EXPECT_GT(std::stoi(m[1]), 30) << r.output;
+
+  // The next run starts warm from the state file.
+  rig.start_navd();
+  EXPECT_FALSE(rig.wait_for_navigation(60.0).empty()) << read_file(rig.log());
+  EXPECT_EQ(stop(rig.navd()), 0);
+  EXPECT_NE(read_file(rig.log()).find("<6>navd: state file " + rig.cfg.daemon.state.file + ": warm start from"),
+            std::string::npos)
+      << read_file(rig.log());
+}
+
+TEST(NavdSighup, NewNavRateTakesEffectAndABadFileKeepsTheOldSettings) {
+  ReplayRig rig;
+  std::ofstream(rig.cfg.daemon.state.file) << "navd-state 1\nstates 6\nbias_ax_mps2 zz\n";  // corrupt
+  rig.start_navd();
+  ASSERT_FALSE(rig.wait_for_navigation(60.0).empty()) << read_file(rig.log());
+  const int at_10hz = rig.count_nav(3.0);
+  EXPECT_NEAR(at_10hz, 30, 4);
+
+  rig.cfg.output.udp.nav.rate_hz = 2.0;
+  rig.write_config();
+  kill(rig.navd(), SIGHUP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  rig.drain_nav();
+  const int at_2hz = rig.count_nav(3.0);
+  EXPECT_NEAR(at_2hz, 6, 2) << read_file(rig.log());
+
+  // A bad file: reported with file:line: key, and the 2 Hz stay.
+  std::string bad = to_toml(rig.cfg);
+  bad = std::regex_replace(bad, std::regex("\\[output\\.udp\\.nav\\]\n"), "[output.udp.nav]\nrate_hzz = 50.0\n");
+  std::ofstream(rig.config()) << bad;
+  const int line = [&] {
+    std::istringstream in(bad);
+    std::string l;
+    for (int i = 1; std::getline(in, l); ++i)
+      if (l.rfind("rate_hzz", 0) == 0) return i;
+    return 0;
+  }();
+  kill(rig.navd(), SIGHUP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  rig.drain_nav();
+  EXPECT_NEAR(rig.count_nav(3.0), 6, 2);
+  const std::string log = read_file(rig.log());
+  EXPECT_NE(log.find("<3>navd: SIGHUP: " + rig.config() + ":" + std::to_string(line) +
+                     ": output.udp.nav.rate_hzz: unknown key"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("the old settings stay"), std::string::npos) << log;
+  // The corrupt state file was reported and ignored: a cold start.
+  EXPECT_NE(log.find("<4>navd: state file " + rig.cfg.daemon.state.file + ": line 3:"), std::string::npos) << log;
+  EXPECT_EQ(stop(rig.navd()), 0);
+}
+
+TEST(NavdRecorder, FreeSpaceGuardStopsRecordingAndNavigationGoesOn) {
+  ReplayRig rig;
+  rig.cfg.daemon.recording.enabled = true;
+  rig.cfg.daemon.recording.flush_interval_s = 0.2;
+  // A tmpfs of 1 MiB where mount works (root): the guard must stop before
+  // it is full. Elsewhere a threshold above the free space of the directory.
+  const std::string small = rig.dir.file("small");
+  std::filesystem::create_directory(small);
+  const bool mounted = run_command("mount -t tmpfs -o size=256k navd-test " + small + " 2>/dev/null").status == 0;
+  rig.cfg.daemon.recording.directory = small;
+  struct statvfs v {};
+  statvfs(small.c_str(), &v);
+  const std::int64_t free_bytes = static_cast<std::int64_t>(v.f_bavail) * v.f_frsize;
+  rig.cfg.daemon.recording.min_free_bytes = mounted ? 128 * 1024 : free_bytes + (64 << 20);
+  rig.start_navd();
+  ASSERT_FALSE(rig.wait_for_navigation(60.0).empty()) << read_file(rig.log());
+  json s;
+  for (const auto end = Clock::now() + std::chrono::seconds(40); Clock::now() < end;) {
+    s = rig.next_status();
+    if (s["recorder"]["state"] != "recording") break;
+  }
+  EXPECT_EQ(s["recorder"]["state"], "stopped_disk_full") << s.dump();
+  if (mounted) {
+    EXPECT_GT(s["recorder"]["bytes"].get<std::int64_t>(), 50000) << s.dump();  // it did record first
+    EXPECT_LE(s["recorder"]["bytes"].get<std::int64_t>(), 256 * 1024 - 128 * 1024 + 64 * 1024) << s.dump();
+  }
+  rig.next_status();
+  s = rig.next_status();
+  EXPECT_GT(s["recorder"]["drops"].get<std::int64_t>(), 0) << s.dump();  // records since are counted
+  EXPECT_FALSE(rig.wait_for_navigation(2.0).empty()) << "navigation must go on";
+  EXPECT_EQ(stop(rig.navd()), 0);
+  const std::string log = read_file(rig.log());
+  const std::regex warning("<4>navd: recording: less than [0-9]+ bytes free in " + small);
+  EXPECT_EQ(std::distance(std::sregex_iterator(log.begin(), log.end(), warning), std::sregex_iterator()), 1) << log;
+  if (mounted) run_command("umount " + small);
+}
+
+// /proc/PID/task/TID/{comm,stat,status} of navd's thread named `name`.
+struct ThreadInfo {
+  int policy = -1, rt_priority = -1;
+  std::string cpus;
+};
+ThreadInfo thread_info(pid_t pid, const std::string& name) {
+  ThreadInfo t;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
+    std::string comm = read_file(e.path().string() + "/comm");
+    if (comm != name + "\n") continue;
+    // stat: "tid (comm) state ..." fields 40 and 41 after the comm are rt_priority and policy.
+    std::istringstream stat(read_file(e.path().string() + "/stat").substr(read_file(e.path().string() + "/stat").rfind(')') + 2));
+    std::string field;
+    for (int i = 3; i <= 41 && stat >> field; ++i) {
+      if (i == 40) t.rt_priority = std::stoi(field);
+      if (i == 41) t.policy = std::stoi(field);
+    }
+    std::smatch m;
+    const std::string status = read_file(e.path().string() + "/status");
+    if (std::regex_search(status, m, std::regex("Cpus_allowed_list:\\s*(\\S+)"))) t.cpus = m[1];
+  }
+  return t;
+}
+
+TEST(NavdRealtime, ConfiguredPriorityAndAffinityAreAppliedRefusalsLoggedOnceAndNavdRuns) {
+  TempDir dir;
+  int master = -1, slave = -1;
+  char tty[64];
+  ASSERT_EQ(openpty(&master, &slave, tty, nullptr, nullptr), 0);
+  NavdConfig cfg = load_config(van_drive_dir() + "/navd.toml");
+  cfg.devices.imu_link.host = "127.0.0.1";
+  cfg.devices.imu_link.port = 1;  // nothing listens: retried
+  cfg.devices.gps_link.path = tty;
+  cfg.devices.mag_link.path = dir.file("no-mag");
+  cfg.devices.imu_calibration_file = van_drive_dir() + "/calibration.toml";
+  cfg.daemon.state.file.clear();
+  cfg.daemon.threads.mlockall = true;
+  cfg.daemon.threads.filter = {20, {0}};
+  cfg.daemon.threads.gps = {0, {1000}};  // no such CPU: EINVAL
+  cfg.daemon.threads.mag = {5, {}};
+  std::ofstream(dir.file("navd.toml")) << to_toml(cfg);
+  const pid_t pid = spawn(std::string(NAVD_BINARY_DIR) + "/daemon/navd --config " + dir.file("navd.toml") + " 2>" +
+                          dir.file("log"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_TRUE(running(pid)) << read_file(dir.file("log"));
+  const ThreadInfo filter = thread_info(pid, "navd-filter");
+  EXPECT_EQ(filter.policy, SCHED_FIFO);
+  EXPECT_EQ(filter.rt_priority, 20);
+  EXPECT_EQ(filter.cpus, "0");
+  const ThreadInfo mag = thread_info(pid, "navd-mag");
+  EXPECT_EQ(mag.policy, SCHED_FIFO);
+  EXPECT_EQ(mag.rt_priority, 5);
+  const ThreadInfo gps = thread_info(pid, "navd-gps");
+  EXPECT_EQ(gps.policy, SCHED_OTHER);  // not asked for
+  EXPECT_NE(gps.cpus, "");             // the thread exists, on its inherited CPUs
+  EXPECT_NE(read_file("/proc/" + std::to_string(pid) + "/status").find("VmLck:"), std::string::npos);
+  const std::string vmlck = [&] {
+    std::smatch m;
+    const std::string st = read_file("/proc/" + std::to_string(pid) + "/status");
+    return std::regex_search(st, m, std::regex("VmLck:\\s*([0-9]+)")) ? std::string(m[1]) : std::string();
+  }();
+  EXPECT_GT(std::stol(vmlck), 0) << "mlockall";
+  EXPECT_EQ(stop(pid), 0);
+  const std::string log = read_file(dir.file("log"));
+  const std::regex refused("<4>navd: navd-gps: CPU affinity \\[1000\\] refused \\([^)]*\\); going on without it");
+  EXPECT_EQ(std::distance(std::sregex_iterator(log.begin(), log.end(), refused), std::sregex_iterator()), 1) << log;
+  close(master);
+  close(slave);
+}
+
+}  // namespace
+}  // namespace navd::test
