@@ -49,7 +49,10 @@ std::size_t FilterLoop::tick() {
     am.temp_C = mag_batch_[nm - 1].payload.temp_C;
   }
   const std::size_t ni = q_.imu.pop(imu_batch_.data(), imu_batch_.size());
-  for (std::size_t i = 0; i < ni; ++i) runtime::feed_in_arrival_order(imu_batch_[i].payload, gps_, mag_, feed_);
+  for (std::size_t i = 0; i < ni; ++i) {
+    feeding_arrival_ns_ = imu_batch_[i].meta.t_arrival_ns;
+    runtime::feed_in_arrival_order(imu_batch_[i].payload, gps_, mag_, feed_);
+  }
   ArrivalStats& ai = arrivals_[static_cast<int>(drv::Source::Imu)];
   count_arrivals(imu_batch_.data(), ni, ai);
   if (ni > 0) {

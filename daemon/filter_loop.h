@@ -55,6 +55,9 @@ class FilterLoop {
   /// Samples that could not wait for an IMU sample (staging full): counted.
   std::uint64_t staging_drops() const { return staging_drops_; }
   const ArrivalStats& arrivals(drv::Source s) const { return arrivals_[static_cast<int>(s)]; }
+  /// The arrival stamp of the IMU sample being fed (within the solution
+  /// sink: the one the solution is at, the newest); 0 before any.
+  std::int64_t feeding_arrival_ns() const { return feeding_arrival_ns_; }
   /// GPS time at monotonic time t_ns, from the newest GPS sample that
   /// carried the receiver's time (invalid before the first).
   runtime::GpsTime gps_time_at(std::int64_t t_ns) const;
@@ -69,6 +72,7 @@ class FilterLoop {
   std::vector<drv::MagReading> mag_batch_;
   std::uint64_t staging_drops_ = 0;
   ArrivalStats arrivals_[3];
+  std::int64_t feeding_arrival_ns_ = 0;
   bool have_gps_time_ = false;
   std::int64_t gps_minus_mono_ns_ = 0;
   int leap_s_ = 18;

@@ -77,7 +77,7 @@ void FilterThread::publish(const Solution& s) {
   if (pub_.due(UdpStream::Nav, s.t_ns))
     if (const std::size_t n = runtime::encode_nav(s, t, cfg_.output.udp.device.c_str(), buf_.data(), buf_.size())) {
       if (pub_.send(UdpStream::Nav, buf_.data(), n) > 0) {
-        const std::int64_t arrived = loop_.arrivals(drv::Source::Imu).last_arrival_ns;
+        const std::int64_t arrived = loop_.feeding_arrival_ns();
         if (arrived > 0) latency_ms_.add(static_cast<double>(drv::monotonic_ns() - arrived) / kNsPerMs);
       }
     }
