@@ -38,12 +38,13 @@ navd_live() {
   # The recording's config on the replay's endpoints: loopback only (the
   # simulated config names the vehicle's network), the ptys, no GPIO lines
   # (the replay plays no edges), the outputs on ports of this run's own; the
-  # card polled at 203 Hz, not at the recorded 66.67 Hz, which would lock to
-  # the phase of the replay's register updates (docs/replay.md).
+  # card polled at 203 Hz (NAVD_CARD_POLL_HZ), not at the recorded 66.67 Hz,
+  # which would lock to the phase of the replay's register updates
+  # (docs/replay.md).
   port=$((20000 + RANDOM % 20000))
   sed -e 's/^host = .*/host = "127.0.0.1"/' \
     -e "/^\[imu.device\]/,/^\[/ s/^port = .*/port = $imu_port/" \
-    -e "/^\[imu.device\]/,/^\[/ s/^poll_rate_hz = .*/poll_rate_hz = 203.0/" \
+    -e "/^\[imu.device\]/,/^\[/ s/^poll_rate_hz = .*/poll_rate_hz = ${NAVD_CARD_POLL_HZ:-203.0}/" \
     -e "/^\[gps.device\]/,/^\[/ s|^path = .*|path = \"$live/gps\"|" \
     -e "/^\[mag.device\]/,/^\[/ s|^path = .*|path = \"$live/mag\"|" \
     -e '/^\[imu.device.data_ready\]/,/^\[/ s/^enabled = .*/enabled = false/' \
