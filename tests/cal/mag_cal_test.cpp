@@ -5,6 +5,8 @@
 // drive falls from about 10 deg to below 0.5 deg.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "core/units.h"
 #include "runtime/magnetic_setup.h"
 #include "tests/cal/cal_fixtures.h"
@@ -74,6 +76,21 @@ TEST(MagCal, ThreeDHeldBackSamplesPointAtTheTrueFieldThroughCalApply) {
   std::cout << "angle to the true field, RMS: " << before << " deg raw, " << after << " deg calibrated\n";
   EXPECT_LT(after, 0.3);
   EXPECT_GT(before, 3.0);
+}
+
+TEST(MagCal, CarInCirclesIsDetectedAndTheVerticalScaleHeld) {
+  const cal::CalCsv in(scenario_dir("cal-mag-car") + "/mag.csv", {});
+  const cal::MagFit f =
+      cal::fit_magnetometer(columns3(in, "mag_x_nT", "mag_y_nT", "mag_z_nT"), reference_field().norm());
+  EXPECT_TRUE(f.flat);
+  EXPECT_EQ(f.vertical, 2);
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(f.held[k], k == 8) << cal::kMagParams[k];
+  EXPECT_EQ(f.covariance.row(8).norm(), 0.0) << "a held term has no variance";
+  char held[64];
+  std::snprintf(held, sizeof held, "D_zz held at %.6f", f.D(2, 2));
+  bool said = false;
+  for (const std::string& m : f.messages) said = said || m.find(held) != std::string::npos;
+  EXPECT_TRUE(said) << "the report says which term is held and at what: " << held;
 }
 
 TEST(MagCal, CarInCirclesHoldsTheVerticalScaleAndFixesTheHeading) {

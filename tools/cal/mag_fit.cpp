@@ -250,7 +250,7 @@ MagFit fit_magnetometer(const std::vector<Eigen::Vector3d>& m, double F) {
                                "horizontal, %.0f nT): a drive in circles at small tilt",
                                out.flat_ratio, spread(0)) +
                            std::string("; the ") + axis[k] + " scale and hard iron are barely separable: D_" +
-                           axis[k] + axis[k] + fmt(" held at %.6f (the mean horizontal scale), b_", dz) +
+                           axis[k] + axis[k] + fmt(" held at %.6f (the mean horizontal scale of the ellipse fit), b_", dz) +
                            axis[k] + " fitted with the vertical cross terms");
   }
   if (!D.allFinite() || !b.allFinite()) throw std::invalid_argument("step 1 failed: degenerate samples");

@@ -17,7 +17,7 @@
 // largest), the axis closest to the disc's normal is the vertical one; its
 // scale D_kk and the field's split into horizontal and vertical cannot be
 // told apart from the hard iron b_k. Step 1 is then an ellipse fit in the
-// horizontal axes, D_kk is held at the mean horizontal scale, b_k starts from
+// horizontal axes, D_kk is held at the ellipse's mean horizontal scale, b_k starts from
 // F and the ellipse's radius (the smaller hard iron of the two signs), and
 // step 2 fits everything else, cross terms to the vertical channel included.
 // Any other direction the data leave unobservable (relative singular value of
