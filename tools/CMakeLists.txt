@@ -14,7 +14,7 @@ set_source_files_properties(sim/builtin_scenarios.cpp PROPERTIES OBJECT_DEPENDS 
 
 file(GLOB NAVCAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cal/*.cpp)
 add_library(navcal STATIC ${NAVCAL_SOURCES})
-target_link_libraries(navcal PUBLIC navfilter navio navdrivers navruntime)
+target_link_libraries(navcal PUBLIC navfilter navio navdrivers navruntime navpost)
 
 file(GLOB NAVPOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.cpp)
 add_library(navpost STATIC ${NAVPOST_SOURCES})

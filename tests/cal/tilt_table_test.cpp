@@ -4,6 +4,8 @@
 // of `navtool cal apply` within the 6e-4 m/s^2.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "tests/cal/cal_fixtures.h"
 #include "tools/cal/tables.h"
 #include "tools/sim/cal_sim.h"
@@ -50,10 +52,15 @@ TEST(TiltTable, Equation2ResidualsAreFarBelowTheManufacturerModels) {
 
 TEST(TiltTable, HeldBackPositionsThroughCalApplyAreWithin6e4) {
   const std::string d = out_dir("tilt"), s = scenario_dir("cal-tilt");
-  const CommandResult fit = navtool(
-      "cal accel --in " + s + "/tilt.csv --lat-deg 52 --lon-deg 4.37 --h-m 45 --out " + d + "/cal.toml");
+  const CommandResult fit =
+      navtool("cal accel --in " + s + "/tilt.csv --lat-deg 52 --lon-deg 4.37 --h-m 45 --plot " + d +
+              "/plots --out " + d + "/cal.toml");
   ASSERT_EQ(fit.status, 0) << fit.output;
   EXPECT_NE(fit.output.find("condition number"), std::string::npos) << fit.output;
+  std::ifstream png(d + "/plots/accel_residuals.png", std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG") << "--plot writes the residuals as a PNG";
   const CommandResult ap =
       navtool("cal apply --cal " + d + "/cal.toml --in " + s + "/tilt_check.csv --out " + d + "/check.csv");
   ASSERT_EQ(ap.status, 0) << ap.output;

@@ -20,6 +20,7 @@
 #include "tools/cal/cal_csv.h"
 #include "tools/cal/mag_cal_file.h"
 #include "tools/cal/mag_fit.h"
+#include "tools/cal/plots.h"
 #include "tools/cal/tables.h"
 #include "tools/cal/thermal_fit.h"
 #include "tools/navtool/commands.h"
@@ -42,7 +43,7 @@ void add_site(CLI::App* sub, SiteArgs& s, bool lon) {
 }
 
 struct ImuArgs {
-  std::string in, out, base, date;
+  std::string in, out, base, date, plot;
   std::uint32_t serial = 0;
   SiteArgs site;
 };
@@ -63,6 +64,7 @@ void add_imu_options(CLI::App* sub, ImuArgs& a, const char* in_help) {
   sub->add_option("--base", a.base, "calibration file whose other parts are kept (e.g. the same --out)");
   sub->add_option("--serial", a.serial, "the device's serial number, for a new file")->capture_default_str();
   sub->add_option("--date", a.date, "calibration date, for a new file");
+  sub->add_option("--plot", a.plot, "directory for PNG plots of the residuals (gnuplot)");
 }
 
 int finish(const drv::ImuCalibration& cal, const std::string& out) {
@@ -74,6 +76,7 @@ int finish(const drv::ImuCalibration& cal, const std::string& out) {
 int cal_accel(const ImuArgs& a) {
   const cal::InertialResult r = cal::calibrate_tilt_table(a.in, a.site.site());
   std::cout << cal::describe(r);
+  if (!a.plot.empty()) std::cout << "plot: " << cal::plot_inertial(r, a.plot) << "\n";
   drv::ImuCalibration c = start_from(a);
   cal::store(r, c);
   return finish(c, a.out);
@@ -82,6 +85,7 @@ int cal_accel(const ImuArgs& a) {
 int cal_gyro(const ImuArgs& a) {
   const cal::InertialResult r = cal::calibrate_turn_table(a.in, a.site.site().lat_rad);
   std::cout << cal::describe(r);
+  if (!a.plot.empty()) std::cout << "plot: " << cal::plot_inertial(r, a.plot) << "\n";
   drv::ImuCalibration c = start_from(a);
   cal::store(r, c);
   return finish(c, a.out);
@@ -109,7 +113,7 @@ int cal_thermal(const ThermalArgs& a) {
 }
 
 struct MagArgs {
-  std::string in, out, date, model = "wmm2025", model_dir;
+  std::string in, out, date, model = "wmm2025", model_dir, plot;
   double field_nT = NAN;
   SiteArgs site;
 };
@@ -152,6 +156,7 @@ int cal_mag(const MagArgs& a) {
   for (std::size_t k = 0; k < m.size(); ++k) m[k] = {x[k], y[k], z[k]};
   const cal::MagFit f = cal::fit_magnetometer(m, F);
   std::cout << cal::describe(f);
+  if (!a.plot.empty()) std::cout << "plot: " << cal::plot_mag(m, f, a.plot) << "\n";
   if (in.has("roll_deg") && in.has("pitch_deg") && in.has("heading_deg")) {
     if (B_ref_n.allFinite()) {
       std::vector<Eigen::Vector3d> after(m.size());
@@ -250,6 +255,7 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   mag->add_option("--date", im->date, "date of the reference field: YYYY-MM-DD or a decimal year");
   mag->add_option("--model", im->model, "magnetic model (docs/magnetic.md)")->capture_default_str();
   mag->add_option("--model-dir", im->model_dir, "directory of the magnetic model");
+  mag->add_option("--plot", im->plot, "directory for a PNG plot of the field before and after (gnuplot)");
   leaf_actions()[mag] = [im] { return cal_mag(*im); };
 
   auto* apply = cal->add_subcommand("apply", "Apply calibration files to raw columns (held-back check)");

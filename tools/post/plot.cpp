@@ -31,13 +31,6 @@ class TempFile {
   std::string path_;
 };
 
-// A string literal for gnuplot: single quotes, a quote doubled.
-std::string gp_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
-
 // A word for /bin/sh: single quotes, a quote closed, escaped and reopened.
 std::string sh_quote(const std::string& s) {
   std::string q = "'";
@@ -107,13 +100,24 @@ std::string script(const EvalResult& r, const std::string& data, const std::stri
 }
 }  // namespace
 
+std::string gp_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
 void plot_errors(const EvalResult& result, const std::string& png_path) {
+  const TempFile data(".dat");
+  write_data(result, data.path());
+  run_gnuplot(script(result, data.path(), png_path), png_path);
+}
+
+void run_gnuplot(const std::string& text, const std::string& png_path) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
     throw std::runtime_error("--plot needs gnuplot, which is not installed (Debian: gnuplot-nox)");
   }
-  const TempFile data(".dat"), gp(".gp"), log(".log");
-  write_data(result, data.path());
-  std::ofstream(gp.path()) << script(result, data.path(), png_path);
+  const TempFile gp(".gp"), log(".log");
+  std::ofstream(gp.path()) << text;
   const std::string cmd = "gnuplot " + sh_quote(gp.path()) + " >" + sh_quote(log.path()) + " 2>&1";
   if (std::system(cmd.c_str()) != 0) {
     std::ifstream in(log.path());

@@ -14,4 +14,11 @@ namespace navd::post {
 /// gnuplot's own message.
 void plot_errors(const EvalResult& result, const std::string& png_path);
 
+/// Runs a gnuplot script (its data inline, e.g. in $name << EOD blocks) that
+/// writes png_path; the same errors as plot_errors.
+void run_gnuplot(const std::string& script, const std::string& png_path);
+
+/// A string literal for gnuplot: single quotes, a quote doubled.
+std::string gp_quote(const std::string& s);
+
 }  // namespace navd::post
