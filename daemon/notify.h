@@ -3,7 +3,11 @@
 // runs, STATUS= lines with the mode, WATCHDOG=1 from the filter thread's
 // loop, STOPPING=1 on shutdown. Every call is a no-op when NOTIFY_SOCKET is
 // unset (navd not started by systemd), so the daemon calls them
-// unconditionally.
+// unconditionally. The datagrams go out on one socket opened at
+// construction, without blocking (MSG_DONTWAIT): sd_notify(3) opens a socket
+// per call and blocks while the socket's queue is full, which would stall
+// the filter thread whenever the reader lags; a ping that does not fit is
+// lost and the next one is sent on time.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +21,9 @@ class Notifier {
   /// Reads NOTIFY_SOCKET and the watchdog settings (sd_watchdog_enabled(3):
   /// WATCHDOG_USEC, for this process when WATCHDOG_PID names it).
   Notifier();
+  ~Notifier();
+  Notifier(const Notifier&) = delete;
+  Notifier& operator=(const Notifier&) = delete;
 
   /// Whether NOTIFY_SOCKET is set.
   bool enabled() const { return enabled_; }
@@ -38,6 +45,7 @@ class Notifier {
   bool send(const char* state) const;
 
   bool enabled_ = false;
+  int fd_ = -1;
   std::int64_t watchdog_ns_ = 0;
 };
 

@@ -3,6 +3,9 @@
 // does not answer) it still starts, says READY=1, reports each device once
 // and keeps retrying; SIGTERM stops it with exit 0 within 1 s and STOPPING=1.
 #include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -61,6 +64,29 @@ TEST(NavdLive, MissingDevicesAreReportedAndRetriedAndSigtermStopsItCleanly) {
     EXPECT_EQ(n, 1) << device << "\n" << log;
   }
   EXPECT_NE(log.find("<6>navd: stopping on SIGTERM"), std::string::npos) << log;
+}
+
+// A notify socket whose reader has stopped reading: the watchdog pings fill
+// its queue (a unix datagram socket holds a few), and a filter thread that
+// blocked on the next one would publish nothing more and never stop. navd's
+// pings do not block: SIGTERM still stops it within 1 s, exit 0.
+TEST(NavdLive, ANotifySocketNobodyReadsNeverStallsTheFilterThread) {
+  TempDir dir;
+  const std::string cfg = missing_devices_config(dir);
+  const std::string path = dir.file("notify");
+  const int fd = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  path.copy(a.sun_path, sizeof a.sun_path - 1);
+  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  // WatchdogSec of 10 ms: a ping every 5 ms, hundreds before the stop.
+  NavdProcess navd(cfg, path, dir.file("stderr"), {{"WATCHDOG_USEC", "10000"}});
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  ASSERT_TRUE(navd.running()) << navd.log();
+  const double stop_s = navd.stop(SIGTERM);
+  EXPECT_TRUE(navd.exited_cleanly()) << navd.wait_status() << navd.log();
+  EXPECT_LT(stop_s, 1.0) << navd.log();
+  close(fd);
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ TEST(StatusReport, UnknownFiguresAreNull) {
   EXPECT_TRUE(j["daemon"]["latency_p99_ms"].is_null());
   EXPECT_TRUE(j["time"].is_null());
   EXPECT_TRUE(j["sensors"].empty());
-  EXPECT_EQ(j["recorder"]["enabled"], false);
+  EXPECT_EQ(j["recorder"]["state"], "off");
 }
 
 TEST(StatusReport, SensorErrorsAreTheActiveSensorStatesWithSigmas) {

@@ -14,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "config/config_loader.h"
 #include "core/units.h"
 #include "filter/earth.h"
 #include "filter/rotation.h"
@@ -427,7 +428,7 @@ TEST(RoughSensors, TruthParamsJsonHoldsTheDrawnValues) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("raw.navlog")));
 }
 
-TEST(RoughSensors, TheSampleTimingGoesIntoNavdTomlAsAComment) {
+TEST(RoughSensors, TheSampleTimingGoesIntoNavdToml) {
   Scenario sc = load_scenario("car-mems");
   sc.mems.timing = SampleTiming::MeanBefore;
   const Simulation s = simulate(sc, 1, 5.0);
@@ -435,7 +436,8 @@ TEST(RoughSensors, TheSampleTimingGoesIntoNavdTomlAsAComment) {
   write_simulation(s, dir.path());
   std::ifstream in(dir.file("navd.toml"));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("[imu]\n# sample_timing = \"mean_before\""), std::string::npos) << text.substr(0, 400);
+  EXPECT_NE(text.find("\nsample_timing = \"mean_before\""), std::string::npos) << text.substr(0, 400);
+  EXPECT_EQ(load_config(dir.file("navd.toml")).filter.imu.sample_timing, SampleTiming::MeanBefore);
 }
 
 }  // namespace

@@ -8,12 +8,12 @@
 #include <array>
 #include <string>
 
+#include "filter/filter_config.h"
+
 namespace navd::sim {
 
-/// How an IMU sample relates to its time stamp (the filter's
-/// `imu.sample_timing`): the value at the stamp, or the mean over the sample
-/// interval ending at it, or starting at it.
-enum class SampleTiming { Instant, MeanBefore, MeanAfter };
+// How an IMU sample relates to its time stamp is the filter's own
+// SampleTiming (`imu.sample_timing`): the simulator writes what the filter reads.
 const char* to_string(SampleTiming t);
 /// "instant", "mean_before", "mean_after"; throws std::invalid_argument otherwise.
 SampleTiming parse_sample_timing(const std::string& s);

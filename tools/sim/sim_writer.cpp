@@ -38,16 +38,6 @@ void write_sensor_truth(const std::string& path, const std::vector<SensorTruth>&
   out.close();
 }
 
-// The [imu] sample timing as a comment line under [imu] until navd's config
-// has the key (issue 10, filter side): "instant" is the filter's default.
-std::string with_sample_timing(std::string toml, const Scenario& sc) {
-  if (sc.mems.timing == SampleTiming::Instant) return toml;
-  const std::size_t at = toml.find("[imu]\n");
-  const std::string line = std::string("# sample_timing = \"") + to_string(sc.mems.timing) +
-                           "\"  # the simulated convention (docs/simulator.md)\n";
-  return at == std::string::npos ? line + toml : toml.insert(at + 6, line);
-}
-
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -112,7 +102,7 @@ void write_simulation(const Simulation& sim, const std::string& dir) {
                          ? ": the configuration a user writes from the datasheet and an Allan plot "
                            "(the truth: truth_params.json)\n"
                          : ": the filter configuration matching the simulated sensors\n";
-  write_text(path("navd.toml"), "# " + comment + what + with_sample_timing(to_toml(sim.config), sim.scenario));
+  write_text(path("navd.toml"), "# " + comment + what + to_toml(sim.config));
 }
 
 }  // namespace navd::sim

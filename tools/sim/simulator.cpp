@@ -77,6 +77,7 @@ NavdConfig make_config(const Scenario& sc, const ImuModel& imu, const MagModel& 
   i.temp_sensor_sigma_C = level_or(sc.temperature.sensor_sigma_C, i.temp_sensor_sigma_C);
   f.states.accel_temp = i.thermal.order > 0 && sc.temperature.warmup_C != 0.0;
 
+  i.sample_timing = sc.mems.timing;
   f.gps.lever_arm_b_m = d.lever_arm_imu_m;
   f.filter.delay_horizon_s = std::max(f.filter.delay_horizon_s, sc.gps.latency_s + 0.1);
 
