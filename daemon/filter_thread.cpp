@@ -155,9 +155,10 @@ void FilterThread::step(std::int64_t due_ns) {
     pub_.take_streams(offered_);
     streams_state_.store(kTaken, std::memory_order_release);
   }
+  // The wake's lateness against the grid, before the tick's own work.
+  lateness_ms_.add(static_cast<double>(drv::monotonic_ns() - due_ns) / kNsPerMs);
   loop_.tick();
   const std::int64_t now = drv::monotonic_ns();
-  lateness_ms_.add(static_cast<double>(now - due_ns) / kNsPerMs);
   if (pub_.due(UdpStream::Status, now)) publish_status(now);
   if (now >= next_snapshot_ns_ && !snapshot_ready_.load(std::memory_order_acquire)) {
     snapshot_ = loop_.feed().navigator().sensor_errors();

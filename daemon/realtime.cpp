@@ -1,5 +1,6 @@
 #include "daemon/realtime.h"
 
+#include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
 
@@ -53,6 +54,13 @@ int apply_thread_settings(pthread_t thread, const std::string& name, const Threa
 
 bool lock_memory(bool wanted) {
   if (!wanted) return true;
+  // Locked, a thread's stack is resident in full: glibc's default of
+  // RLIMIT_STACK (8 MiB) would add 8 MiB of RAM per thread.
+  pthread_attr_t attr;
+  if (pthread_attr_init(&attr) == 0) {
+    if (pthread_attr_setstacksize(&attr, kLockedThreadStack_bytes) == 0) pthread_setattr_default_np(&attr);
+    pthread_attr_destroy(&attr);
+  }
   if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) return true;
   refused("navd", "mlockall", errno);
   return false;

@@ -10,6 +10,7 @@
 
 #include <pthread.h>
 
+#include <cstddef>
 #include <string>
 
 #include "config/daemon_config.h"
@@ -21,7 +22,13 @@ namespace navd::daemon {
 /// started `thread`, so the thread itself never logs.
 int apply_thread_settings(pthread_t thread, const std::string& name, const ThreadSettings& s);
 
-/// mlockall(MCL_CURRENT | MCL_FUTURE) when asked; a refusal is logged.
+/// Stack of each thread started after lock_memory(true): the filter thread
+/// touches about 150 KiB of its stack (the Rss of its stack mapping in
+/// /proc/PID/smaps after a live run; it crashes on 128 KiB).
+constexpr std::size_t kLockedThreadStack_bytes = 1024 * 1024;
+
+/// mlockall(MCL_CURRENT | MCL_FUTURE) when asked, with the threads started
+/// after it on stacks of kLockedThreadStack_bytes; a refusal is logged.
 /// Returns false when refused.
 bool lock_memory(bool wanted);
 

@@ -42,6 +42,18 @@ navd_live() {
   # which would lock to the phase of the replay's register updates
   # (docs/replay.md).
   port=$((20000 + RANDOM % 20000))
+  # NAVD_RT_PRIORITY=P: the vehicle's real-time settings (docs/daemon.md):
+  # memory locked, the filter thread at SCHED_FIFO P, the driver threads one
+  # above it, so that a sample is read as soon as it is there.
+  local rt=()
+  if [ -n "${NAVD_RT_PRIORITY:-}" ]; then
+    rt=(-e "/^\[threads\]/,/^\[/ s/^mlockall = .*/mlockall = true/"
+      -e "/^\[threads.filter\]/,/^\[/ s/^priority = .*/priority = $NAVD_RT_PRIORITY/")
+    local t
+    for t in imu gps mag; do
+      rt+=(-e "/^\[threads.$t\]/,/^\[/ s/^priority = .*/priority = $((NAVD_RT_PRIORITY + 1))/")
+    done
+  fi
   sed -e 's/^host = .*/host = "127.0.0.1"/' \
     -e "/^\[imu.device\]/,/^\[/ s/^port = .*/port = $imu_port/" \
     -e "/^\[imu.device\]/,/^\[/ s/^poll_rate_hz = .*/poll_rate_hz = ${NAVD_CARD_POLL_HZ:-203.0}/" \
@@ -52,7 +64,7 @@ navd_live() {
     -e "/^\[output.udp.nav\]/,/^\[/ s/^destinations = .*/destinations = [\"127.0.0.1:$port\"]/" \
     -e "/^\[output.udp.status\]/,/^\[/ s/^destinations = .*/destinations = [\"127.0.0.1:$port\"]/" \
     -e "/^\[output.udp.nmea\]/,/^\[/ s/^destinations = .*/destinations = [\"127.0.0.1:$((port + 1))\"]/" \
-    "$out/navd.toml" >"$out/navd_live.toml"
+    "${rt[@]}" "$out/navd.toml" >"$out/navd_live.toml"
   env -u NOTIFY_SOCKET "$@" build/daemon/navd --config "$out/navd_live.toml" 2>"$live/navd.log" &
   local started=$!
   pids+=("$started")

@@ -357,13 +357,15 @@ TEST(NavdRealtime, ConfiguredPriorityAndAffinityAreAppliedRefusalsLoggedOnceAndN
   const ThreadInfo gps = thread_info(pid, "navd-gps");
   EXPECT_EQ(gps.policy, SCHED_OTHER);  // not asked for
   EXPECT_NE(gps.cpus, "");             // the thread exists, on its inherited CPUs
-  EXPECT_NE(read_file("/proc/" + std::to_string(pid) + "/status").find("VmLck:"), std::string::npos);
-  const std::string vmlck = [&] {
+  const std::string st = read_file("/proc/" + std::to_string(pid) + "/status");
+  const auto status_kib = [&](const char* key) {
     std::smatch m;
-    const std::string st = read_file("/proc/" + std::to_string(pid) + "/status");
-    return std::regex_search(st, m, std::regex("VmLck:\\s*([0-9]+)")) ? std::string(m[1]) : std::string();
-  }();
-  EXPECT_GT(std::stol(vmlck), 0) << "mlockall";
+    return std::regex_search(st, m, std::regex(std::string(key) + ":\\s*([0-9]+) kB")) ? std::stol(m[1]) : -1L;
+  };
+  EXPECT_GT(status_kib("VmLck"), 0) << "mlockall";
+  // Locked, every page of every thread's stack is resident: on glibc's
+  // default 8 MiB stacks the daemon's four threads alone would take 32 MiB.
+  EXPECT_LT(status_kib("VmRSS"), 24 * 1024) << "the RSS target of docs/daemon.md";
   EXPECT_EQ(stop(pid), 0);
   const std::string log = read_file(dir.file("log"));
   const std::regex refused("<4>navd: navd-gps: CPU affinity \\[1000\\] refused \\([^)]*\\); going on without it");
