@@ -29,6 +29,7 @@
 #include <thread>
 
 #include "config/config_loader.h"
+#include "drivers/navlog/navlog_reader.h"
 #include "runtime/state_file.h"
 #include "tests/publish/udp_socket.h"
 #include "tests/support/file_bytes.h"
@@ -223,7 +224,7 @@ TEST(NavdRecorder, LiveRunRecordsANavlogThatReplaysAndStatusReportsItAndTheSenso
       << read_file(rig.log());
 }
 
-TEST(NavdSighup, NewNavRateTakesEffectAndABadFileKeepsTheOldSettings) {
+TEST(NavdSighup, NewNavRateAndLogLevelTakeEffectAndABadFileKeepsTheOldSettings) {
   ReplayRig rig;
   std::ofstream(rig.cfg.daemon.state.file) << "navd-state 1\nstates 6\nbias_ax_mps2 zz\n";  // corrupt
   rig.start_navd();
@@ -231,7 +232,9 @@ TEST(NavdSighup, NewNavRateTakesEffectAndABadFileKeepsTheOldSettings) {
   const int at_10hz = rig.count_nav(3.0);
   EXPECT_NEAR(at_10hz, 30, 4);
 
+  // At level warning, this reload's own info line is not logged.
   rig.cfg.output.udp.nav.rate_hz = 2.0;
+  rig.cfg.daemon.log_level = LogLevel::Warning;
   rig.write_config();
   kill(rig.navd(), SIGHUP);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -262,7 +265,51 @@ TEST(NavdSighup, NewNavRateTakesEffectAndABadFileKeepsTheOldSettings) {
   EXPECT_NE(log.find("the old settings stay"), std::string::npos) << log;
   // The corrupt state file was reported and ignored: a cold start.
   EXPECT_NE(log.find("<4>navd: state file " + rig.cfg.daemon.state.file + ": line 3:"), std::string::npos) << log;
+
+  // Back to level info: this reload's line is logged, the first one's was not.
+  rig.cfg.daemon.log_level = LogLevel::Info;
+  rig.write_config();
+  kill(rig.navd(), SIGHUP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_EQ(stop(rig.navd()), 0);
+  const std::string all = read_file(rig.log());
+  const std::regex reloaded("<6>navd: SIGHUP: reloaded");
+  EXPECT_EQ(std::distance(std::sregex_iterator(all.begin(), all.end(), reloaded), std::sregex_iterator()), 1) << all;
+}
+
+TEST(NavdRecorder, FilesRotateAtTheirSizeAndEachOneReadsBackWhole) {
+  ReplayRig rig;
+  rig.cfg.daemon.recording.enabled = true;
+  rig.cfg.daemon.recording.flush_interval_s = 0.2;
+  rig.cfg.daemon.recording.min_free_bytes = 0;
+  rig.cfg.daemon.recording.max_file_bytes = 64 * 1024;
+  rig.start_navd();
+  ASSERT_FALSE(rig.wait_for_navigation(60.0).empty()) << read_file(rig.log());
+  json s;
+  for (const auto end = Clock::now() + std::chrono::seconds(30); Clock::now() < end;) {
+    s = rig.next_status();
+    if (s["recorder"].value("rotations", 0) >= 3) break;
+  }
+  EXPECT_GE(s["recorder"].value("rotations", 0), 3) << s.dump();
+  EXPECT_EQ(s["recorder"]["drops"], 0) << s.dump();
+  EXPECT_EQ(stop(rig.navd()), 0) << read_file(rig.log());
+  // One file a rotation and the one open at the stop, none far over its size
+  // (a rotation comes at the next flush, 0.2 s of records later), each a
+  // whole navlog: its header, every record verified, no torn tail.
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(rig.dir.path()))
+    if (e.path().extension() == ".navlog") files.push_back(e.path().string());
+  EXPECT_GE(files.size(), static_cast<std::size_t>(s["recorder"].value("rotations", 0)) + 1);
+  for (const std::string& f : files) {
+    EXPECT_LT(std::filesystem::file_size(f), 2 * 64 * 1024) << f;
+    drv::navlog::NavlogReader r = drv::navlog::NavlogReader::open(f);
+    drv::RawRecord rec;
+    while (r.next(rec)) {
+    }
+    EXPECT_GT(r.stats().records, 0u) << f;
+    EXPECT_EQ(r.stats().bad_regions, 0u) << f;
+    EXPECT_FALSE(r.tail().torn) << f;
+  }
 }
 
 TEST(NavdRecorder, FreeSpaceGuardStopsRecordingAndNavigationGoesOn) {
