@@ -316,7 +316,7 @@ TEST(NavdRecorder, FreeSpaceGuardStopsRecordingAndNavigationGoesOn) {
   ReplayRig rig;
   rig.cfg.daemon.recording.enabled = true;
   rig.cfg.daemon.recording.flush_interval_s = 0.2;
-  // A tmpfs of 1 MiB where mount works (root): the guard must stop before
+  // A tmpfs of 256 KiB where mount works (root): the guard must stop before
   // it is full. Elsewhere a threshold above the free space of the directory.
   const std::string small = rig.dir.file("small");
   std::filesystem::create_directory(small);
