@@ -8,11 +8,15 @@
 #include "daemon/live.h"
 #include "daemon/options.h"
 #include "daemon/replay.h"
+#include "daemon/solution_writer.h"
 #include "runtime/magnetic_setup.h"
 #include "runtime/solution_csv.h"
 
 namespace navd::daemon {
 namespace {
+
+// A few milliseconds of the replay's solutions, about 1 MiB.
+constexpr std::size_t kQueuedSolutions = 512;
 
 int check_config(const std::string& file) {
   load_config(file);
@@ -29,12 +33,13 @@ int replay(const DaemonOptions& o) {
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off)
     ref = std::make_unique<MagneticReference>(runtime::magnetic_reference(cfg.filter));
-  std::unique_ptr<runtime::SolutionCsvWriter> out;
+  std::unique_ptr<SolutionWriter> out;
   runtime::FeedSinks sinks;
   if (!o.output.empty()) {
-    out = std::make_unique<runtime::SolutionCsvWriter>(o.output, StateLayout(cfg.filter.states),
-                                                       cfg.output.covariance,
-                                                       runtime::solution_comment(o.config, o.replay));
+    out = std::make_unique<SolutionWriter>(
+        std::make_unique<runtime::SolutionCsvWriter>(o.output, StateLayout(cfg.filter.states), cfg.output.covariance,
+                                                     runtime::solution_comment(o.config, o.replay)),
+        kQueuedSolutions);
     sinks.solution = [&out](const Solution& s) { out->write(s); };
   }
   const ReplayResult r = replay_log(cfg, ref.get(), log, QueueSizes{}, std::move(sinks));
