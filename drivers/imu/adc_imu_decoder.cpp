@@ -167,6 +167,7 @@ void AdcImuDecoder::feed_can(const CanFrame& f, std::int64_t t_ns, SampleSink& o
 }
 
 void AdcImuDecoder::feed_edge(std::int64_t t_ns) {
+  if (edge_count_ > 0 && t_ns < edges_[(edge_count_ - 1) % kEdgeRing]) edges_in_order_ = false;
   edges_[edge_count_ % kEdgeRing] = t_ns;
   ++edge_count_;
   ++n_.edges;
@@ -230,6 +231,9 @@ std::int64_t AdcImuDecoder::scan_time(std::int64_t u) {
   const std::uint64_t n = std::min<std::uint64_t>(edge_count_, kEdgeRing);
   for (std::uint64_t k = 0; k < n; ++k) {
     const std::int64_t e = edges_[(edge_count_ - 1 - k) % kEdgeRing];
+    // Newest first: with the edges in order, every one older than this is
+    // further before the model or already used, and cannot pair better.
+    if (edges_in_order_ && (e <= last_edge_used_ns_ || model - e >= best_d)) break;
     const std::int64_t d = std::llabs(e - model);
     if (e > last_edge_used_ns_ && d < best_d) best = e, best_d = d, found = true;
   }

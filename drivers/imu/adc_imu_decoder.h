@@ -99,6 +99,7 @@ class AdcImuDecoder : public Decoder {
 
   std::array<std::int64_t, kEdgeRing> edges_{};
   std::uint64_t edge_count_ = 0;
+  bool edges_in_order_ = true;  // every edge so far after the one before it
   std::int64_t last_edge_used_ns_ = INT64_MIN;  // none yet: an edge at any time pairs
 
   bool have_prev_ = false;
