@@ -12,21 +12,6 @@ namespace {
 using config_detail::Choice;
 using config_detail::Range;
 
-// The file value whose conversion gives back si exactly: inverting the
-// factors alone can land one ulp beside it. When none does (si was not read
-// from a file), the nearest, one ulp off.
-double to_file_unit(double si, config_detail::Unit unit) {
-  const double u = si * unit.div / unit.mul;
-  double lo = u, hi = u;
-  for (int i = 0; i < 4; ++i) {
-    if (unit.to_si(lo) == si) return lo;
-    if (unit.to_si(hi) == si) return hi;
-    lo = std::nextafter(lo, -HUGE_VAL);
-    hi = std::nextafter(hi, HUGE_VAL);
-  }
-  return u;
-}
-
 // Shortest text that reads back as the same double; always a TOML float.
 std::string format(double x) {
   char buf[64];
@@ -34,6 +19,24 @@ std::string format(double x) {
   std::string s(buf, r.ptr);
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
+}
+
+// The file value whose conversion comes nearest si (exactly, for a value
+// read from a file), in the fewest digits: inverting the factors alone can
+// land an ulp or two beside the value the user wrote (0.10000000000000002
+// for 0.1), which converts back at least as near.
+double to_file_unit(double si, config_detail::Unit unit) {
+  const double u = si * unit.div / unit.mul;
+  const auto err = [&](double c) { return std::abs(unit.to_si(c) - si); };
+  double best = u;
+  double lo = u, hi = u;
+  for (int i = 0; i < 4; ++i) {
+    lo = std::nextafter(lo, -HUGE_VAL);
+    hi = std::nextafter(hi, HUGE_VAL);
+    for (const double c : {lo, hi})
+      if (err(c) < err(best) || (err(c) == err(best) && format(c).size() < format(best).size())) best = c;
+  }
+  return best;
 }
 
 std::string quote(const std::string& s) {

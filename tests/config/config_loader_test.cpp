@@ -293,10 +293,10 @@ TEST(ConfigLoader, ToTomlRoundTripsANonDefaultConfig) {
 TEST(ConfigLoader, RoundTripIsExactForValuesWrittenInFileUnits) {
   const std::string text = R"(
 [imu]
-gyro_arw_deg_per_sqrt_h = 0.137
-gyro_bias_sigma_deg_per_h = 7.3
+gyro_arw_deg_per_sqrt_h = 0.015
+gyro_bias_sigma_deg_per_h = 0.007
 gyro_bias_process_deg_per_h = 0.0371
-accel_bias_sigma_mg = 0.61
+accel_bias_sigma_mg = 0.05
 accel_bias_process_mg = 0.0173
 accel_nonorth_sigma_urad = 77.7
 param_process_ppm_per_sqrt_h = 3.3
@@ -307,10 +307,14 @@ zaru_sigma_deg_per_h = 17.3
 )";
   const NavdConfig c = parse_config(text, "file.toml");
   EXPECT_THAT(test::ConfigDiff(parse_config(to_toml(c), "again.toml"), c).differences(), IsEmpty());
-  // And is written back as the user wrote it.
-  EXPECT_THAT(to_toml(c), testing::HasSubstr("gyro_bias_process_deg_per_h = 0.0371  #"));
-  EXPECT_THAT(to_toml(c), testing::HasSubstr("zaru_sigma_deg_per_h = 17.3  #"));
-  EXPECT_THAT(to_toml(c), testing::HasSubstr("accel_bias_sigma_mg = 0.61  #"));
+  // And is written back as the user wrote it, also where the inverse of the
+  // unit's factors lands an ulp beside it (0.05 mg read back as
+  // 0.05000000000000001, 0.007 deg/h as 0.007000000000000001).
+  const std::string again = to_toml(c);
+  for (const char* line : {"gyro_bias_process_deg_per_h = 0.0371  #", "zaru_sigma_deg_per_h = 17.3  #",
+                           "accel_bias_sigma_mg = 0.05  #", "gyro_bias_sigma_deg_per_h = 0.007  #",
+                           "gyro_arw_deg_per_sqrt_h = 0.015  #"})
+    EXPECT_THAT(again, testing::HasSubstr(line));
 }
 
 TEST(ConfigLoader, ConvertsFileUnitsToSi) {
