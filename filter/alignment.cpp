@@ -89,17 +89,18 @@ void Aligner::add_gps(const GpsSample& g) {
   }
 }
 
-void Aligner::initial_covariance(const Eigen::Matrix3d& C_n_e, double rp_sigma, StateMatrix& P) const {
-  const AlignConfig& a = cfg_.align;
-  const ImuConfig& imu = cfg_.imu;
-  P.setZero(L_.n(), L_.n());
+void prior_covariance(const FilterConfig& cfg, const StateLayout& L, const Eigen::Matrix3d& C_n_e,
+                      double rp_sigma, StateMatrix& P) {
+  const AlignConfig& a = cfg.align;
+  const ImuConfig& imu = cfg.imu;
+  P.setZero(L.n(), L.n());
   const auto var = [&](Block b, double sigma) {
-    if (L_.has(b)) P.diagonal().segment(L_.at(b), block_size(b)).setConstant(sigma * sigma);
+    if (L.has(b)) P.diagonal().segment(L.at(b), block_size(b)).setConstant(sigma * sigma);
   };
   var(Block::Pos, a.position_sigma_m);
   var(Block::Vel, a.velocity_sigma_mps);
   const Eigen::Vector3d att_var(rp_sigma * rp_sigma, rp_sigma * rp_sigma, a.heading_sigma_rad * a.heading_sigma_rad);
-  P.block<3, 3>(L_.at(Block::Att), L_.at(Block::Att)) = C_n_e * att_var.asDiagonal() * C_n_e.transpose();
+  P.block<3, 3>(L.at(Block::Att), L.at(Block::Att)) = C_n_e * att_var.asDiagonal() * C_n_e.transpose();
   var(Block::AccelBias, imu.accel_bias_sigma_mps2);
   var(Block::GyroBias, imu.gyro_bias_sigma_radps);
   var(Block::AccelScale, imu.accel_scale_sigma);
@@ -107,9 +108,9 @@ void Aligner::initial_covariance(const Eigen::Matrix3d& C_n_e, double rp_sigma, 
   var(Block::GyroScale, imu.gyro_scale_sigma);
   var(Block::GyroMisalign, imu.gyro_misalign_sigma);
   var(Block::AccelTemp, imu.temp_initial_sigma_C);
-  var(Block::MagBias, cfg_.mag.bias_sigma_nT);
-  var(Block::LeverArm, cfg_.gps.lever_arm_sigma_m);
-  var(Block::GpsTimeOffset, cfg_.gps.time_offset_sigma_s);
+  var(Block::MagBias, cfg.mag.bias_sigma_nT);
+  var(Block::LeverArm, cfg.gps.lever_arm_sigma_m);
+  var(Block::GpsTimeOffset, cfg.gps.time_offset_sigma_s);
 }
 
 bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
@@ -176,7 +177,7 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
   x.nav.r_e_m = earth::geodetic_to_ecef(g) + C_n_e * v_n * age - C_b_e * x.lever_arm_b_m;
   x.nav.v_e_mps = C_n_e * v_n;
   if (have_temp_) x.temp_a_C = temp_C_;
-  initial_covariance(C_n_e, rp_sigma, P);
+  prior_covariance(cfg_, L_, C_n_e, rp_sigma, P);
   return true;
 }
 

@@ -17,6 +17,14 @@ namespace navd {
 
 class MagneticReference;
 
+/// The filter's prior covariance at alignment, from the config's initial
+/// sigmas: position, velocity and the sensor errors isotropic or per axis,
+/// the attitude error rp_sigma in roll and pitch and align.heading_sigma_rad
+/// in heading, rotated from NED to ECEF by C_n_e (the identity gives it in
+/// NED, as the observability analysis scales by it).
+void prior_covariance(const FilterConfig& cfg, const StateLayout& L, const Eigen::Matrix3d& C_n_e,
+                      double rp_sigma, StateMatrix& P);
+
 class Aligner {
  public:
   /// mag_ref may be null when the magnetometer is off.
@@ -34,8 +42,6 @@ class Aligner {
   bool align(std::int64_t t_ns, FilterState& x, StateMatrix& P);
 
  private:
-  void initial_covariance(const Eigen::Matrix3d& C_n_e, double roll_pitch_sigma, StateMatrix& P) const;
-
   FilterConfig cfg_;
   StateLayout L_;
   const MagneticReference* mag_ref_;

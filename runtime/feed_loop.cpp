@@ -17,7 +17,9 @@ FeedLoop::FeedLoop(const NavdConfig& cfg, const MagneticReference* mag_ref, bool
                   cfg.filter.imu.thermal.order > 0),
       nominal_dt_s_(1.0 / cfg.filter.imu.rate_hz),
       out_period_ns_(s_to_ns(1.0 / cfg.filter.filter.output_rate_hz)),
-      half_imu_ns_(s_to_ns(0.5 / cfg.filter.imu.rate_hz)) {}
+      half_imu_ns_(s_to_ns(0.5 / cfg.filter.imu.rate_hz)) {
+  nav_.set_observer(sinks_.observer);
+}
 
 void FeedLoop::imu(const ImuSample& raw) {
   ImuSample s = raw;

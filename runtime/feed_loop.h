@@ -23,6 +23,7 @@ namespace navd::runtime {
 struct FeedSinks {
   std::function<void(const Solution&)> solution;
   std::function<void(const UpdateRecord&)> update;  // may be empty
+  LinearizationObserver* observer = nullptr;        // the filter's Phi, H, R (navtool obs); may be null
 };
 
 struct FeedResult {

@@ -4,6 +4,7 @@
 # navreplay: `navtool replay`, a recording played onto ptys, Modbus servers
 # and CAN (hardware in the loop).
 # navcal: the off-line calibration procedures behind `navtool cal`.
+# navobs: the observability analysis behind `navtool obs`.
 # navallan: the Allan analysis behind `navtool allan`.
 # navtool: the command, one file per subcommand in tools/navtool/.
 file(GLOB NAVSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
@@ -21,6 +22,10 @@ file(GLOB NAVPOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.c
 add_library(navpost STATIC ${NAVPOST_SOURCES})
 target_link_libraries(navpost PUBLIC navfilter navio)
 
+file(GLOB NAVOBS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/obs/*.cpp)
+add_library(navobs STATIC ${NAVOBS_SOURCES})
+target_link_libraries(navobs PUBLIC navfilter navruntime navpost)
+
 file(GLOB NAVALLAN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/allan/*.cpp)
 add_library(navallan STATIC ${NAVALLAN_SOURCES})
 target_link_libraries(navallan PUBLIC navio navpost)
@@ -35,5 +40,5 @@ target_link_libraries(navreplay PUBLIC navruntime navtransport)
 
 file(GLOB NAVTOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/navtool/*.cpp)
 add_executable(navtool ${NAVTOOL_SOURCES})
-target_link_libraries(navtool PRIVATE navsim navcal navpost navallan navreplay navmon navruntime navdrivers CLI11::CLI11)
+target_link_libraries(navtool PRIVATE navsim navobs navcal navpost navallan navreplay navmon navruntime navdrivers CLI11::CLI11)
 install(TARGETS navtool DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -243,6 +243,14 @@ Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duratio
   if (scenario.mag.enabled) sample_sensor(traj, scenario.mag.rate_hz, sim.duration_s, mag, sim.mag, frame);
   return sim;
 }
+runtime::RunInputs run_inputs_of(const Simulation& sim) {
+  runtime::RunInputs in;
+  in.imu = sim.imu;
+  in.gps = sim.gps;
+  in.mag = sim.mag;
+  return in;
+}
+
 std::string summary(const Simulation& sim) {
   const Scenario& sc = sim.scenario;
   double path_m = 0.0, max_speed = 0.0, h_min = 1e300, h_max = -1e300;

@@ -13,6 +13,7 @@
 #include "filter/imu_error_model.h"
 #include "core/samples.h"
 #include "filter/strapdown.h"
+#include "runtime/run_inputs.h"
 #include "tools/sim/drawn_parameters.h"
 #include "tools/sim/scenario.h"
 
@@ -53,6 +54,10 @@ constexpr double kSensorTruthRate_hz = 10.0;
 /// defaults to its motion's length). The same scenario and seed give the same
 /// result. Throws std::runtime_error if the magnetic model cannot be loaded.
 Simulation simulate(const Scenario& scenario, std::uint64_t seed, double duration_s = 0.0);
+
+/// The simulated sensor data as a run's inputs (what `navtool run` reads
+/// back from the files `navtool sim` writes).
+runtime::RunInputs run_inputs_of(const Simulation& sim);
 
 /// One paragraph describing what was simulated.
 std::string summary(const Simulation& sim);
