@@ -93,6 +93,27 @@ TEST_F(NavtoolCli, RunLogRefusesCsvInputsAndNamesAMissingFile) {
   EXPECT_THAT(missing.output, HasSubstr("nope.navlog"));
 }
 
+// navtool obs reads its inputs as navtool run does: the CSV files (windows
+// detected from the motion, the plot written) and the navlog through the
+// drivers; an unknown state block is named.
+TEST_F(NavtoolCli, ObsReportsTheGramianPerWindowFromCsvAndFromTheNavlog) {
+  const fs::path plots = dir_ / "obs_plots";
+  fs::create_directories(plots);
+  const Result csv = navtool("obs --config " + f("navd.toml") + " --imu " + f("imu.csv") + " --gps " + f("gps.csv") +
+                             " --mag " + f("mag.csv") + " --plot " + plots.string());
+  ASSERT_EQ(csv.status, 0) << csv.output;
+  for (const char* s : {"window static:", "window straight:", "window turning:", "window run:",
+                        "info  G = sum Phi^T H^T R^-1 H Phi", "plain G = sum Phi^T H^T H Phi", "heading_rad"})
+    EXPECT_THAT(csv.output, HasSubstr(s));
+  EXPECT_TRUE(fs::exists(plots / "obs_singular_values.png"));
+  const Result log = navtool("obs --log " + f("raw.navlog") + " --from 20 --to 60");
+  ASSERT_EQ(log.status, 0) << log.output;
+  EXPECT_THAT(log.output, HasSubstr("window from-to: 20.00 to 60.00 s"));
+  const Result bad = navtool("obs --log " + f("raw.navlog") + " --states accel_scal");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_THAT(bad.output, HasSubstr("unknown state block 'accel_scal'"));
+}
+
 TEST_F(NavtoolCli, BadImuRowsAreSkippedCountedAndNamed) {
   std::vector<std::string> l = lines_of(f("imu.csv"));
   ASSERT_GT(l.size(), 5000u);

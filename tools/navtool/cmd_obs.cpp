@@ -40,6 +40,8 @@ void add_states(StateSelection& s, const std::string& list) {
 }
 
 int obs_run(const ObsArgs& a) {
+  StateSelection check;
+  add_states(check, a.states);  // before a simulation is spent on a typo
   LoadedRun run;
   if (!a.scenario.empty()) {
     if (!a.input.imu.empty() || !a.input.log.empty())

@@ -60,7 +60,7 @@ ObsResult run_observability(const NavdConfig& cfg, const MagneticReference* mag_
                     cut.mag.end());
   }
   const runtime::RunInputs& in = opt.mag_alignment_only ? cut : all;
-  if (in.gps.empty()) throw std::invalid_argument("navtool obs: no GPS data: the filter cannot align");
+  if (in.gps.empty()) throw std::invalid_argument("no GPS data: the filter cannot align");
   const StateLayout L(cfg.filter.states);
   const int n = L.n();
   ObsResult r;
@@ -88,7 +88,7 @@ ObsResult run_observability(const NavdConfig& cfg, const MagneticReference* mag_
   runtime::run_inputs(cfg, mag_ref, in, runtime::RunOptions{}, sinks);
   acc.finish();
   r.chunks = acc.chunks();
-  if (r.chunks.empty() || var.empty()) throw std::invalid_argument("navtool obs: the filter never aligned");
+  if (r.chunks.empty() || var.empty()) throw std::invalid_argument("the filter never aligned");
 
   for (const GramianChunk& c : r.chunks)
     r.chunk_motion.push_back(classify_motion(in.imu, c.t0_ns, c.t1_ns, nearest(var, (c.t0_ns + c.t1_ns) / 2).speed_mps,
@@ -99,7 +99,7 @@ ObsResult run_observability(const NavdConfig& cfg, const MagneticReference* mag_
       const double mid = 0.5 * ns_to_s(r.chunks[c].t0_ns + r.chunks[c].t1_ns);
       if (mid >= opt.from_s && mid <= opt.to_s) begin = std::min(begin, c), end = c + 1;
     }
-    if (begin >= end) throw std::invalid_argument("navtool obs: no filter step between --from and --to");
+    if (begin >= end) throw std::invalid_argument("no filter step between --from and --to");
     r.windows.push_back(window(r, var, prior_var, begin, end, "from-to", opt));
   } else {
     for (const MotionWindow& m : merge_motion(r.chunk_motion))
