@@ -2,21 +2,21 @@
 
 #include <stdexcept>
 
+#include "config/config_schema.h"
+
 namespace navd::sim {
 
+// The names are the config's ([imu] sample_timing), so that a scenario file,
+// `navtool sim --imu-timing` and navd.toml spell them alike.
 const char* to_string(SampleTiming t) {
-  switch (t) {
-    case SampleTiming::MeanBefore: return "mean_before";
-    case SampleTiming::MeanAfter: return "mean_after";
-    case SampleTiming::Instant: break;
-  }
+  for (const auto& c : config_detail::kSampleTiming)
+    if (c.value == t) return c.name;
   return "instant";
 }
 
 SampleTiming parse_sample_timing(const std::string& s) {
-  if (s == "instant") return SampleTiming::Instant;
-  if (s == "mean_before") return SampleTiming::MeanBefore;
-  if (s == "mean_after") return SampleTiming::MeanAfter;
+  for (const auto& c : config_detail::kSampleTiming)
+    if (s == c.name) return c.value;
   throw std::invalid_argument("'" + s + "' is not instant, mean_before or mean_after");
 }
 
