@@ -120,27 +120,38 @@ std::string where(const LinkConfig& l) {
   return "none";
 }
 
+// The device on a sensor's link: a byte stream (serial, CAN) goes to the
+// decoder as it comes; a register-mapped one is polled with `poll`. A link
+// kind the config loader refuses for the sensor gives no device.
+template <class Poll>
+std::unique_ptr<Device> link_device(const char* sensor, const LinkConfig& l, std::uint16_t stream,
+                                    drv::Decoder& decoder, drv::SampleSink& out, drv::RecordSink* recorder,
+                                    Poll poll) {
+  const std::string what = sensor + std::string(": ") + where(l);
+  switch (l.kind) {
+    case LinkKind::Serial:
+      return std::make_unique<StreamDevice<drv::SerialPort, drv::SerialConfig>>(what, serial_config(l, stream),
+                                                                              decoder, out, recorder);
+    case LinkKind::ModbusRtu:
+    case LinkKind::ModbusTcp:
+      return register_device(what, l, stream, decoder, out, recorder, std::move(poll));
+    case LinkKind::Can:
+      return std::make_unique<StreamDevice<drv::CanSocket, drv::CanConfig>>(what, can_config(l, stream), decoder,
+                                                                          out, recorder);
+    case LinkKind::None: break;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::unique_ptr<Device> make_imu_device(const NavdConfig& c, drv::AdcImuDecoder& decoder, drv::SampleSink& out,
                                         drv::RecordSink* recorder) {
-  const LinkConfig& l = c.devices.imu_link;
   const drv::AdcImuConfig& card = c.devices.imu;
-  const std::string what = "imu: " + where(l);
-  switch (l.kind) {
-    case LinkKind::ModbusRtu:
-    case LinkKind::ModbusTcp:
-      return register_device(what, l, card.card_stream, decoder, out, recorder,
-                             [card](drv::ModbusClient& m, drv::Decoder& d, std::int64_t now) {
-                               drv::poll_adc_card(m, card, d, now);
-                             });
-    case LinkKind::Can:
-      return std::make_unique<StreamDevice<drv::CanSocket, drv::CanConfig>>(what, can_config(l, card.card_stream),
-                                                                          decoder, out, recorder);
-    case LinkKind::None:
-    case LinkKind::Serial: break;  // refused by the config loader
-  }
-  return nullptr;
+  return link_device("imu", c.devices.imu_link, card.card_stream, decoder, out, recorder,
+                     [card](drv::ModbusClient& m, drv::Decoder& d, std::int64_t now) {
+                       drv::poll_adc_card(m, card, d, now);
+                     });
 }
 
 std::unique_ptr<Device> make_gps_device(const NavdConfig& c, drv::SampleSink& out, drv::RecordSink* recorder) {
@@ -150,25 +161,11 @@ std::unique_ptr<Device> make_gps_device(const NavdConfig& c, drv::SampleSink& ou
 
 std::unique_ptr<Device> make_mag_device(const NavdConfig& c, drv::Decoder& decoder, drv::SampleSink& out,
                                         drv::RecordSink* recorder) {
-  const LinkConfig& l = c.devices.mag_link;
   const drv::MagDecoderConfig& m = c.devices.mag;
-  const std::string what = "mag: " + where(l);
-  switch (l.kind) {
-    case LinkKind::Serial:
-      return std::make_unique<StreamDevice<drv::SerialPort, drv::SerialConfig>>(what, serial_config(l, m.stream),
-                                                                              decoder, out, recorder);
-    case LinkKind::ModbusRtu:
-    case LinkKind::ModbusTcp:
-      return register_device(what, l, m.stream, decoder, out, recorder,
-                             [layout = m.modbus](drv::ModbusClient& link, drv::Decoder& d, std::int64_t now) {
-                               drv::poll_registers(link, layout.first_register, layout.channels, d, now);
-                             });
-    case LinkKind::Can:
-      return std::make_unique<StreamDevice<drv::CanSocket, drv::CanConfig>>(what, can_config(l, m.stream), decoder,
-                                                                          out, recorder);
-    case LinkKind::None: break;
-  }
-  return nullptr;
+  return link_device("mag", c.devices.mag_link, m.stream, decoder, out, recorder,
+                     [layout = m.modbus](drv::ModbusClient& link, drv::Decoder& d, std::int64_t now) {
+                       drv::poll_registers(link, layout.first_register, layout.channels, d, now);
+                     });
 }
 
 }  // namespace navd::daemon
