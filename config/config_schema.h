@@ -103,6 +103,8 @@ void visit_schema(V& v, Config& c) {
   v.flag("fuse_velocity", gps.fuse_velocity, "fuse GPS velocity with position");
   v.number("gate_probability", gps.gate_probability, kSI, Range::Probability,
            "chi-square gate on the innovations");
+  v.number("huber_probability", gps.huber_probability, kSI, Range::NonNegative,
+           "fixes whose NIS is above this chi-square quantile are fused down-weighted (Huber); 0: off");
   v.number("reset_after_rejected_s", gps.reset_after_rejected_s, kSI, Range::Positive,
            "reset position and velocity to GPS after rejecting it this long");
   v.number("min_sigma_m", gps.min_sigma_m, kSI, Range::NonNegative,

@@ -12,6 +12,11 @@ namespace {
 // keeps it well inside the measurement noise at a fraction of the cost.
 constexpr double kFieldCacheRadius_m = 100.0;
 
+// The NIS above which a GPS fix of this dimension is down-weighted; 0: never.
+double huber_nis(const GpsConfig& c, int dim) {
+  return c.huber_probability > 0.0 ? chi_square_quantile(c.huber_probability, dim) : 0.0;
+}
+
 }  // namespace
 
 EpochCollector::EpochCollector(const FilterConfig& cfg, const StateLayout& L, const ImuCorrector& imu,
@@ -36,7 +41,10 @@ EpochCollector::EpochCollector(const FilterConfig& cfg, const StateLayout& L, co
       gate_mag_vec_(chi_square_quantile(cfg.mag.gate_probability, 3)),
       gate_mag_head_(chi_square_quantile(cfg.mag.gate_probability, 1)),
       gate_nhc_(chi_square_quantile(cfg.constraints.nhc_gate_probability, 2)),
-      gate_zupt_(chi_square_quantile(cfg.constraints.zupt_gate_probability, 3)) {}
+      gate_zupt_(chi_square_quantile(cfg.constraints.zupt_gate_probability, 3)),
+      huber_gps_pos_(huber_nis(cfg.gps, 3)),
+      huber_gps_vel_(huber_nis(cfg.gps, 3)),
+      huber_gps_vel_h_(huber_nis(cfg.gps, 2)) {}
 
 int EpochCollector::collect(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates) {
   int k = collect_gps(s, ctx, models, gates);
@@ -86,11 +94,15 @@ int EpochCollector::collect_gps(const ImuSample& s, const Context& ctx, const Me
   gps_pos_.set(earth::geodetic_to_ecef({g.lat_rad, g.lon_rad, g.h_m}),
                gps_variance_scale_ * (C_n_e * sig.cwiseAbs2().asDiagonal() * C_n_e.transpose()), dt);
   int k = 0;
+  gps_pos_.set_huber_nis(huber_gps_pos_);
   models[k] = &gps_pos_;
   gates[k++] = gate_gps_pos_;
   if (cfg_.gps.fuse_velocity && g.has_velocity) {
-    gps_vel_.set(C_n_e * g.v_n_mps, g.sigma_v_mps * g.sigma_v_mps * Eigen::Matrix3d::Identity(), dt, rate, a_e);
+    gps_vel_.set(C_n_e * g.v_n_mps,
+                 gps_velocity_variance_scale_ * g.sigma_v_mps * g.sigma_v_mps * Eigen::Matrix3d::Identity(), dt,
+                 rate, a_e);
     if (!g.has_vertical_velocity) gps_vel_.set_horizontal_only(C_n_e);
+    gps_vel_.set_huber_nis(g.has_vertical_velocity ? huber_gps_vel_ : huber_gps_vel_h_);
     models[k] = &gps_vel_;
     gates[k++] = g.has_vertical_velocity ? gate_gps_vel_ : gate_gps_vel_h_;
   }

@@ -43,6 +43,8 @@ class EpochCollector {
   int collect(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates);
   /// Factor on the receiver's position variances (filter/gps_consistency.h).
   void set_gps_variance_scale(double k2) { gps_variance_scale_ = k2; }
+  /// Factor on the receiver's velocity variances (the same rule, its own fixes).
+  void set_gps_velocity_variance_scale(double k2) { gps_velocity_variance_scale_ = k2; }
   /// The GPS fix of the last collect(), if it had one (for the reset to GPS).
   const GpsSample& epoch_gps() const { return epoch_gps_; }
   /// B in body axes from a raw reading: C_m_b soft_iron^-1 (B_m - hard_iron).
@@ -70,6 +72,7 @@ class EpochCollector {
   NhcModel nhc_;
   TemperatureModel temp_;
   const double gate_gps_pos_, gate_gps_vel_, gate_gps_vel_h_, gate_mag_vec_, gate_mag_head_, gate_nhc_, gate_zupt_;
+  const double huber_gps_pos_, huber_gps_vel_, huber_gps_vel_h_;  // NIS above which fixes are down-weighted
 
   std::int64_t last_mag_fused_ns_ = INT64_MIN, last_constraint_ns_ = INT64_MIN;
   // The reference field at the last evaluation point, in NED and ECEF.
@@ -78,6 +81,7 @@ class EpochCollector {
   bool gps_in_epoch_ = false;
   GpsSample epoch_gps_;
   double gps_variance_scale_ = 1.0;
+  double gps_velocity_variance_scale_ = 1.0;
 };
 
 }  // namespace navd

@@ -71,7 +71,11 @@ struct GpsConfig {
   double time_offset_s = 0.0;  // initial value of the time-offset state (else a fixed correction)
   double time_offset_sigma_s = 0.01;
   bool fuse_velocity = true;
-  double gate_probability = 0.9999;  // chi-square gate
+  // Chi-square gate: fixes above its quantile are rejected as outliers.
+  double gate_probability = 0.999999999;
+  // Fixes whose NIS is above this chi-square quantile (below the gate) are
+  // fused down-weighted (Huber, filter/iekf.h); 0: off, a hard gate alone.
+  double huber_probability = 0.9999;
   double reset_after_rejected_s = 5.0;  // reset position/velocity after this long rejected
   double min_sigma_m = 0.005;  // floor on the receiver's reported sigmas
   // Floors by fix class (above min_sigma_m): an RTK float, DGPS/SBAS or

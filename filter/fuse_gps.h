@@ -24,12 +24,16 @@ class GpsPositionModel final : public MeasurementModel {
   int dim() const override { return 3; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
   void noise(int row, MeasMatrix& R) const override { R.block<3, 3>(row, row) = R_; }
+  double huber_nis() const override { return huber_nis_; }
+  /// The NIS above which this fix is down-weighted (0: never).
+  void set_huber_nis(double nis) { huber_nis_ = nis; }
 
  private:
   StateLayout L_;
   Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
   double dt_ = 0.0;
+  double huber_nis_ = 0.0;
 };
 
 class GpsVelocityModel final : public MeasurementModel {
@@ -57,10 +61,14 @@ class GpsVelocityModel final : public MeasurementModel {
   int dim() const override { return horizontal_ ? 2 : 3; }
   void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const override;
   void noise(int row, MeasMatrix& R) const override;
+  double huber_nis() const override { return huber_nis_; }
+  /// The NIS above which this fix is down-weighted (0: never).
+  void set_huber_nis(double nis) { huber_nis_ = nis; }
 
  private:
   StateLayout L_;
   const ImuCorrector& imu_;
+  double huber_nis_ = 0.0;
   Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
   double dt_ = 0.0;

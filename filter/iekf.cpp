@@ -66,6 +66,9 @@ UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const Measure
     o.dim = d;
     o.nis = llt.info() == Eigen::Success ? r.segment(row, d).dot(llt.solve(r.segment(row, d))) : INFINITY;
     o.accepted = std::isfinite(o.nis) && (gate[k] <= 0.0 || o.nis <= gate[k]);
+    const double c = models[k]->huber_nis();
+    o.weight = o.accepted && c > 0.0 && o.nis > c ? std::sqrt(c / o.nis) : 1.0;
+    if (o.weight < 1.0) R.block(row, row, d, d) /= o.weight;
     use[k] = o.accepted;
     accepted += o.accepted;
     row += d;

@@ -28,6 +28,7 @@ struct ModelOutcome {
   int dim = 0;
   double nis = 0.0;  // normalised innovation squared at the prior
   bool accepted = false;
+  double weight = 1.0;  // Huber weight: R was divided by it (< 1: down-weighted)
 };
 
 struct UpdateStats {
@@ -46,7 +47,13 @@ class IteratedUpdate {
   IteratedUpdate(const StateLayout& L, int max_iterations, double convergence_tol);
 
   /// Gates each model on its own NIS at the prior against gate[k] (<= 0: no
-  /// gate), fuses the accepted ones as one batch into (x, P).
+  /// gate), fuses the accepted ones as one batch into (x, P). An accepted
+  /// model whose NIS is above its huber_nis() c is fused with R / w,
+  /// w = sqrt(c / NIS): Huber's weight on the Mahalanobis norm of the
+  /// innovation, so a fix that the model's noise does not explain moves the
+  /// state by a bounded amount instead of all or nothing (Huber, "Robust
+  /// statistics", 1981; Karlgaard & Schaub, "Huber-based divided difference
+  /// filtering", JGCD 30(3), 2007).
   UpdateStats update(FilterState& x, StateMatrix& P, const MeasurementModel* const* models, int count,
                      const double* gate) const;
 

@@ -23,6 +23,8 @@ class MeasurementModel {
   virtual void evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const = 0;
   /// Writes the dim() x dim() noise covariance at (row, row) of R.
   virtual void noise(int row, MeasMatrix& R) const = 0;
+  /// NIS above which the update down-weights the model (Huber); 0: never.
+  virtual double huber_nis() const { return 0.0; }
 };
 
 /// A model with the same noise variance on each of its Dim rows.

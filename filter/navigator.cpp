@@ -47,7 +47,7 @@ Navigator::Navigator(const FilterConfig& cfg, const MagneticReference* mag_ref)
       half_period_ns_(s_to_ns(0.5 / cfg.imu.rate_hz)),
       collector_(cfg_, L_, imu_, mag_ref),
       gps_check_(consistency_config(cfg.gps)),
-      gps_vel_check_({0, 1.0, cfg.gps.inflate_after_rejections}),
+      gps_vel_check_(consistency_config(cfg.gps)),
       delay_(cfg),
       records_(kMaxUpdateRecords),
       P_(StateMatrix::Zero(L_.n(), L_.n())),
@@ -266,6 +266,8 @@ void Navigator::fuse_epoch(const ImuSample& s) {
       const double inflation = gps_vel_check_.observe(st.outcome[i].nis, st.outcome[i].dim, gates[i],
                                                       st.outcome[i].accepted);
       if (inflation > 1.0) inflate_pos_vel(inflation);
+      collector_.set_gps_velocity_variance_scale(gps_vel_check_.variance_scale());
+      counters_.gps_velocity_sigma_scale = std::sqrt(gps_vel_check_.variance_scale());
       counters_.gps_inflations = gps_check_.inflations() + gps_vel_check_.inflations();
     }
   }

@@ -60,7 +60,8 @@ struct NavCounters {
   std::int64_t gps_dropped = 0;     // queue overflow
   std::int64_t gps_resets = 0;      // reset to GPS after staying rejected
   std::int64_t gps_inflations = 0;  // covariance inflated after a run of rejections
-  double gps_sigma_scale = 1.0;     // factor on the receiver's sigmas from the innovations
+  double gps_sigma_scale = 1.0;     // factor on the receiver's position sigmas from the innovations
+  double gps_velocity_sigma_scale = 1.0;  // the same for its velocity sigmas
   std::int64_t gps_stale = 0;       // flagged stale (fused: the fix itself is whole)
   std::int64_t mag_received = 0;
   std::int64_t mag_invalid = 0;

@@ -36,7 +36,7 @@ class ConfigDiff {
     NAVD_EQ(imu.temp_sensor_sigma_C), NAVD_EQ(imu.thermal.T_ref_C), NAVD_EQ(imu.thermal.order);
     NAVD_EQ(imu.thermal.c);
     NAVD_EQ(gps.lever_arm_b_m), NAVD_EQ(gps.lever_arm_sigma_m), NAVD_EQ(gps.time_offset_sigma_s);
-    NAVD_EQ(gps.fuse_velocity), NAVD_EQ(gps.gate_probability), NAVD_EQ(gps.reset_after_rejected_s);
+    NAVD_EQ(gps.fuse_velocity), NAVD_EQ(gps.gate_probability), NAVD_EQ(gps.huber_probability), NAVD_EQ(gps.reset_after_rejected_s);
     NAVD_EQ(gps.min_sigma_m);
     NAVD_EQ(mag.mode), NAVD_EQ(mag.soft_iron), NAVD_EQ(mag.hard_iron_nT), NAVD_EQ(mag.sigma_nT);
     NAVD_EQ(mag.heading_sigma_rad), NAVD_EQ(mag.bias_sigma_nT);

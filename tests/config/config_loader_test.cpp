@@ -172,6 +172,7 @@ NavdConfig non_default() {
   f.gps.time_offset_sigma_s = 0.03;
   f.gps.fuse_velocity = false;
   f.gps.gate_probability = 0.999;
+  f.gps.huber_probability = 0.99;
   f.gps.reset_after_rejected_s = 7.5;
   f.gps.min_sigma_m = 0.02;
   f.mag.mode = MagMode::Heading;

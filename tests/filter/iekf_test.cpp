@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
 
 #include "filter/chi_square.h"
 #include "filter/fuse_gps.h"
@@ -297,6 +298,58 @@ TEST(IteratedUpdate, GateRejectsA100SigmaOutlierAndAcceptsAConsistentMeasurement
   const double no_gate[] = {0.0};
   const UpdateStats sn = IteratedUpdate(L, 3, 1e-12).update(x_bad, P_bad, outlier, 1, no_gate);
   EXPECT_TRUE(sn.outcome[0].accepted);
+}
+
+// Above its Huber NIS c a fix is fused with R / w, w = sqrt(c / NIS): the
+// same update as a model with that noise, smaller than the unweighted one;
+// below c nothing changes.
+TEST(IteratedUpdate, HuberDownWeightsAFixAboveItsNisAndLeavesOthersAlone) {
+  const StateLayout L{StateSelection{}};
+  const FilterState prior = test::realistic_state(8);
+  StateVector sig = test::difference_steps(L) * 2.0;
+  const StateMatrix P0 = sig.cwiseAbs2().asDiagonal();
+  // Noise as large as the prior's position variance, so that weighting it matters.
+  const Eigen::Matrix3d R = P0.block<3, 3>(L.at(Block::Pos), L.at(Block::Pos)).diagonal().mean() *
+                            Eigen::Matrix3d::Identity();
+  GpsPositionModel probe(L);
+  probe.set(Eigen::Vector3d::Zero(), R, 0.02);
+  MeasVector r0 = MeasVector::Zero(3);
+  JacobianMatrix H0 = JacobianMatrix::Zero(3, L.n());
+  probe.evaluate(prior, 0, r0, H0);
+  const double c = chi_square_quantile(0.9999, 3);
+  const double gate[] = {chi_square_quantile(1.0 - 1e-9, 3)};
+  auto fused = [&](const GpsPositionModel& m, UpdateStats* st) {
+    FilterState x = prior;
+    StateMatrix P = P0;
+    const MeasurementModel* models[] = {&m};
+    const UpdateStats s = IteratedUpdate(L, 3, 1e-12).update(x, P, models, 1, gate);
+    if (st) *st = s;
+    return std::make_pair(VectorX(boxminus(x, prior, L)), MatrixX(P));
+  };
+  for (const double nis : {40.0, 5.0}) {
+    const Eigen::Vector3d z = -r0.head<3>() + innovation_with_nis(probe, L, prior, P0, Eigen::Vector3d(1, -2, 1), nis);
+    GpsPositionModel robust(L), plain(L), reweighted(L);
+    robust.set(z, R, 0.02);
+    robust.set_huber_nis(c);
+    plain.set(z, R, 0.02);
+    const double w = nis > c ? std::sqrt(c / nis) : 1.0;
+    reweighted.set(z, R / w, 0.02);
+    UpdateStats st;
+    const auto [d_robust, P_robust] = fused(robust, &st);
+    const auto [d_plain, P_plain] = fused(plain, nullptr);
+    const auto [d_rew, P_rew] = fused(reweighted, nullptr);
+    ASSERT_TRUE(st.outcome[0].accepted) << nis;
+    EXPECT_NEAR(st.outcome[0].nis, nis, 1e-6 * nis);
+    EXPECT_NEAR(st.outcome[0].weight, w, 1e-9 * w) << nis;
+    EXPECT_LT((d_robust - d_rew).norm(), 1e-9 * d_rew.norm()) << nis;
+    EXPECT_LT((P_robust - P_rew).norm(), 1e-9 * P_rew.norm()) << nis;
+    // R is isotropic: each component of the position correction shrinks.
+    const int ip = L.at(Block::Pos);
+    if (nis > c)
+      EXPECT_LT(d_robust.segment<3>(ip).norm(), 0.9 * d_plain.segment<3>(ip).norm()) << "down-weighted at NIS " << nis;
+    else
+      EXPECT_LT((d_robust - d_plain).norm(), 1e-12 * d_plain.norm()) << "untouched at NIS " << nis;
+  }
 }
 
 TEST(IteratedUpdate, RejectsInvalidSettings) {
