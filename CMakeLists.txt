@@ -17,6 +17,10 @@ option(NAVD_TESTS "Build the tests (ctest)" ${PROJECT_IS_TOP_LEVEL})
 option(NAVD_BENCHMARKS "Build the Google Benchmark programs in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(NAVD_WERROR "Warnings are errors" ${PROJECT_IS_TOP_LEVEL})
 set(NAVD_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread (empty: none)")
+# libFuzzer targets (tests/fuzz, docs/reliability.md): needs clang; the
+# libraries get the fuzzer's coverage instrumentation and ASan + UBSan, and
+# any undefined behaviour aborts so that the fuzzer sees it as a crash.
+option(NAVD_FUZZ "Build the libFuzzer targets of tests/fuzz (CMAKE_CXX_COMPILER=clang++)" OFF)
 
 add_compile_options(-Wall -Wextra -Wshadow)
 if(NAVD_WERROR)
@@ -28,6 +32,14 @@ if(NAVD_SANITIZE)
   # an error, there.
   add_compile_options(-fsanitize=${NAVD_SANITIZE} -fno-omit-frame-pointer -Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=${NAVD_SANITIZE})
+endif()
+if(NAVD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NAVD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 # RelWithDebInfo defaults to -O2; the filter's small fixed-size Eigen kernels
 # gain noticeably from -O3 and from the machine's vector units being allowed.
@@ -97,6 +109,8 @@ if(NAVD_TESTS AND NAVD_ALL AND NAVD_TRANSPORTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+elseif(NAVD_FUZZ AND NAVD_ALL)
+  add_subdirectory(tests/fuzz)
 endif()
 if(NAVD_BENCHMARKS AND NAVD_ALL AND NAVD_TRANSPORTS)
   find_package(benchmark REQUIRED)

@@ -37,7 +37,7 @@ bool better(Source& have, Source offer) {
 // The UTC fields and iTOW describe the same instant: their difference is the
 // week (to within half a week) and, when fully resolved, the leap seconds.
 bool EpochAssembler::utc_week(std::uint32_t itow_ms, const UbxUtc& u, int& week) {
-  if (!u.valid_date || !u.valid_time) return false;
+  if (!u.valid_date || !u.valid_time || !gps_era_date(u.year, u.month, u.day)) return false;
   const std::int64_t tow_ns = static_cast<std::int64_t>(itow_ms) * 1000000;
   const std::int64_t utc = utc_ns(u);
   const std::int64_t est = utc + static_cast<std::int64_t>(leap_s_) * kNsPerS;

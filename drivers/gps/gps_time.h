@@ -22,6 +22,13 @@ std::int64_t days_from_civil(int year, int month, int day);
 struct CivilDate {
   int year = 1970, month = 1, day = 1;
 };
+/// Whether a receiver's calendar date can be timed: month 1..12, day 1..31,
+/// year 1980 (the GPS epoch) to 2200 (ns since the GPS epoch in an int64
+/// end in 2272). Dates outside are damage, not time.
+inline bool gps_era_date(int year, int month, int day) {
+  return year >= 1980 && year <= 2200 && month >= 1 && month <= 12 && day >= 1 && day <= 31;
+}
+
 /// Inverse of days_from_civil.
 CivilDate civil_from_days(std::int64_t days);
 

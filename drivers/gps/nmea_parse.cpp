@@ -6,6 +6,7 @@
 
 #include "core/units.h"
 #include "drivers/gps/gps_epoch.h"
+#include "drivers/gps/gps_time.h"
 
 namespace navd::drv::gps {
 namespace {
@@ -186,7 +187,7 @@ bool to_date_ddmmyy(Field f, NmeaDate& d) {
     return false;
   }
   d.year = yy < 80 ? 2000 + yy : 1900 + yy;
-  return d.month >= 1 && d.month <= 12 && d.day >= 1 && d.day <= 31;
+  return gps_era_date(d.year, d.month, d.day);
 }
 
 // A speed with an empty course is a speed alone; a zero speed needs no course.
@@ -244,7 +245,7 @@ bool parse_zda(const Fields& f, NmeaSentence& s) {
     return false;
   }
   s.has_tod = true;
-  s.has_date = s.date.month >= 1 && s.date.month <= 12 && s.date.day >= 1 && s.date.day <= 31;
+  s.has_date = gps_era_date(s.date.year, s.date.month, s.date.day);
   return s.has_date;
 }
 

@@ -1,5 +1,6 @@
 #include "drivers/mag/mag_output.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace navd::drv {
@@ -27,7 +28,7 @@ void MagOutput::emit(SampleSink& out, const Eigen::Vector3d& B_m_nT, double temp
   r.meta.source = Source::Mag;
   r.meta.stream = stream_;
   r.meta.seq = samples_++;
-  r.meta.t_valid_ns = t_ref_ns - latency_ns_;
+  r.meta.t_valid_ns = std::min(t_ref_ns - latency_ns_, t_arrival_ns);
   r.meta.t_arrival_ns = t_arrival_ns;
   r.meta.flags = flags | (stale_ ? kStale : 0u);
   r.payload.t_ns = r.meta.t_valid_ns;

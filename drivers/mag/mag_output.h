@@ -25,7 +25,9 @@ class MagOutput {
   std::uint32_t range_flags(const Eigen::Vector3d& B_m_nT) const;
 
   /// Hands on B_m_nT, valid at t_ref_ns minus the configured latency, with
-  /// the sensor's temperature temp_C (NaN: the frame had none).
+  /// the sensor's temperature temp_C (NaN: the frame had none). Never valid
+  /// after t_arrival_ns: record times that step back (a damaged navlog) would
+  /// otherwise date a sample after its own arrival.
   void emit(SampleSink& out, const Eigen::Vector3d& B_m_nT, double temp_C, std::int64_t t_ref_ns,
             std::int64_t t_arrival_ns, std::uint32_t flags);
 

@@ -208,6 +208,23 @@ TEST(Assembler, NavSolAndPosllhMergeByItow) {
   EXPECT_EQ(e.fix, GpsFix::Single);
 }
 
+// A NAV-PVT whose valid date is beyond what GPS time holds as int64 ns
+// (found by fuzzing: signed overflow) gives no time, not a wrapped one.
+TEST(Assembler, NavPvtDateOutsideTheGpsEraHasNoTime) {
+  Bytes pvt;
+  encode_ubx_nav_pvt(reference_epoch(), pvt);
+  Bytes payload(pvt.begin() + 6, pvt.end() - 2);
+  payload[4] = payload[5] = 0xFF;  // year 65535
+  Bytes b;
+  append_ubx(kUbxClassNav, kUbxNavPvt, payload.data(), payload.size(), b);
+  GpsEpochDecoder d(GpsProtocol::Ubx, 18);
+  Epochs out;
+  d.feed(b.data(), b.size(), 0, out);
+  d.finish(0, out);
+  EXPECT_TRUE(out.v.empty());
+  EXPECT_EQ(d.assembler_counters().no_time, 1u);
+}
+
 TEST(Assembler, PosllhWithoutAnyWeekIsCounted) {
   GpsEpochDecoder d(GpsProtocol::Ubx, 18);
   Epochs out;

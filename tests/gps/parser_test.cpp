@@ -53,6 +53,9 @@ TEST(NmeaParser, MalformedFieldsAreRejected) {
   EXPECT_FALSE(parse("GPGGA,126519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,", s));
   EXPECT_FALSE(parse("GPGGA,123519,4807.038,N,01131.000,E,,08,0.9,545.4,M,46.9,M,,", s));
   EXPECT_FALSE(parse("GPZDA,201530.00,04,13,2002,00,00", s));
+  // Years GPS time cannot hold as int64 ns (found by fuzzing: signed overflow).
+  EXPECT_FALSE(parse("GPZDA,201530.00,04,12,2000007,00,00", s));
+  EXPECT_FALSE(parse("GPZDA,201530.00,04,12,1979,00,00", s));
   EXPECT_FALSE(parse("PUBX,00,123519.00", s));  // proprietary
   EXPECT_FALSE(parse("GPGSV,3,1,11,03,03,111,00", s));  // not one of the six
 }
