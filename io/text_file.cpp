@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include <sys/stat.h>
+
 #include "io/read_report.h"
 
 namespace navd::io {
@@ -22,7 +24,12 @@ std::string_view strip(std::string_view s) {
 TextFile::TextFile(std::string path)
     : path_(std::move(path)), file_(std::fopen(path_.c_str(), "rb"), &std::fclose) {
   if (!file_) throw FormatError(path_, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  buf_.resize(kBufferBytes);
+  // A small file gets a small buffer: allocating and clearing the full one
+  // dominated reading it (a line longer than the buffer still grows it).
+  struct stat st {};
+  const bool sized = fstat(fileno(file_.get()), &st) == 0 && st.st_size >= 0;
+  buf_.resize(sized ? std::min<std::size_t>(kBufferBytes, static_cast<std::size_t>(st.st_size) + 1)
+                    : kBufferBytes);
   // A first pass counts the lines so that readers reserve their output once
   // instead of growing it (and copying it) as they go.
   std::size_t n;
