@@ -3,15 +3,13 @@
 #include "config/config_loader.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
 #include <type_traits>
 #include <vector>
 
 #include "config/config_schema.h"
+#include "drivers/bounded_read.h"
 #include "config/device_checks.h"
 #include "config/output_checks.h"
 #include "filter/config_check.h"
@@ -369,12 +367,9 @@ NavdConfig parse_config(std::string_view toml_text, const std::string& source_na
 }
 
 NavdConfig load_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
-  return parse_config(text.str(), path);
+  std::string text, why;
+  if (!drv::read_bounded(path, kMaxConfigBytes, "config", text, why)) throw ConfigError(path, 0, "", why);
+  return parse_config(text, path);
 }
 
 }  // namespace navd

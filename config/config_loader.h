@@ -4,6 +4,7 @@
 // and out-of-range values are errors naming the file, the line and the key.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -45,7 +46,12 @@ class ConfigError : public std::runtime_error {
   std::string key_;
 };
 
-/// Reads and parses the config file at `path`; throws ConfigError.
+/// The largest config file read (the reference navd.toml is 15 KiB): a
+/// larger one is refused before it is parsed, so memory stays bounded.
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
+
+/// Reads and parses the config file at `path`; throws ConfigError (also for
+/// a file above kMaxConfigBytes).
 NavdConfig load_config(const std::string& path);
 
 /// Parses TOML text; `source_name` names it in errors and becomes

@@ -11,6 +11,8 @@
 #include <toml++/toml.h>
 #include <vector>
 
+#include "drivers/bounded_read.h"
+
 namespace navd::drv {
 namespace {
 
@@ -325,7 +327,7 @@ void write_temperature(std::ostream& out, const char* sensor,
 
 CalibrationFileError::CalibrationFileError(const std::string& file, int line,
                                            const std::string& key, const std::string& why)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " +
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
                          (key.empty() ? "" : "key '" + key + "': ") + why),
       file_(file), key_(key), line_(line) {}
 
@@ -341,11 +343,10 @@ ImuCalibration parse_calibration(const std::string& text, const std::string& nam
 }
 
 ImuCalibration read_calibration(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CalibrationFileError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_calibration(s.str(), path);
+  std::string text, why;
+  if (!read_bounded(path, kMaxCalibrationBytes, "calibration", text, why))
+    throw CalibrationFileError(path, 0, "", why);
+  return parse_calibration(text, path);
 }
 
 namespace {

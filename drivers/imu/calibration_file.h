@@ -3,6 +3,7 @@
 // line and key) and written back by the calibration tools and the simulator.
 #pragma once
 
+#include <cstddef>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -24,7 +25,12 @@ class CalibrationFileError : public std::runtime_error {
   int line_;
 };
 
-/// Reads and checks a calibration file; throws CalibrationFileError.
+/// The largest calibration file read (a full one is about 10 KiB): a larger
+/// one is refused before it is parsed, so memory stays bounded.
+inline constexpr std::size_t kMaxCalibrationBytes = std::size_t{1} << 20;
+
+/// Reads and checks a calibration file; throws CalibrationFileError (also
+/// for a file above kMaxCalibrationBytes).
 ImuCalibration read_calibration(const std::string& path);
 /// The same from text; `name` stands for the file in messages.
 ImuCalibration parse_calibration(const std::string& text, const std::string& name);

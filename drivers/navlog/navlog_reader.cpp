@@ -48,9 +48,11 @@ std::size_t NavlogReader::fill(std::size_t n) {
     std::memmove(buf_.data(), buf_.data() + head_, end_ - head_);
     end_ -= head_;
     head_ = 0;
-    if (buf_.size() < n) buf_.resize(std::max(n, 2 * buf_.size()));
   }
   while (end_ - head_ < n) {
+    // The buffer grows as bytes arrive, not to what a length field claims: a
+    // damaged or hostile length costs no more memory than the file holds.
+    if (end_ == buf_.size()) buf_.resize(std::min(std::max(n, buf_.size()), 2 * buf_.size()));
     const std::size_t k = src_->read(buf_.data() + end_, buf_.size() - end_);
     if (k == 0) {
       source_ended_ = true;
