@@ -2,12 +2,43 @@
 // config it refuses is refused with a ConfigError (any other exception ends
 // the run as a crash), and one it accepts is written by to_toml() into a
 // file that it accepts again and that writes the same text (the writer and
-// the loader agree on every key).
+// the loader agree on every key). Rotations are the documented exception
+// (config_loader.h: they pass through roll/pitch/yaw, to ~1e-15 per round
+// trip): their degrees are compared to 10 significant digits.
+#include <cstdlib>
+#include <sstream>
 #include <string>
 #include <string_view>
 
 #include "config/config_loader.h"
 #include "tests/fuzz/fuzz_support.h"
+
+namespace {
+
+// The text with every "*_rpy_deg = [a, b, c]" value printed to 10 digits.
+std::string rotations_rounded(const std::string& text) {
+  std::istringstream in(text);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    const std::size_t key = line.find("_rpy_deg = [");
+    if (key != std::string::npos) {
+      const char* p = line.c_str() + line.find('[', key) + 1;
+      std::string v = line.substr(0, key) + "_rpy_deg =";
+      for (int i = 0; i < 3; ++i) {
+        char* end = nullptr;
+        char num[32];
+        std::snprintf(num, sizeof num, " %.10g", std::strtod(p, &end));
+        v += num;
+        p = end + (*end == ',' ? 1 : 0);
+      }
+      line = v + p;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -24,6 +55,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fprintf(stderr, "the written config is refused: %s\n", e.what());
     FUZZ_CHECK(!"to_toml output reads back");
   }
+  once = rotations_rounded(once);
+  twice = rotations_rounded(twice);
+  if (once != twice) std::fprintf(stderr, "written once:\n%s\nwritten twice:\n%s\n", once.c_str(), twice.c_str());
   FUZZ_CHECK(once == twice);
   return 0;
 }
