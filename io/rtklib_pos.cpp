@@ -79,10 +79,20 @@ bool row_time(RowParser& row, const std::vector<std::string_view>& f, bool utc, 
   if (std::sscanf(date.c_str(), "%d/%d/%d", &y, &mo, &d) == 3) {
     if (std::sscanf(clock.c_str(), "%d:%d:%lf", &hh, &mi, &sec) != 3)
       return row.reject(1, SkipReason::NotANumber, "'" + clock + "' is not hh:mm:ss.sss");
+    // Out of range, the fields are damage, and GPS ns of years past 2262
+    // would overflow (found by fuzzing).
+    if (y < 1980 || y > 2200 || mo < 1 || mo > 12 || d < 1 || d > 31)
+      return row.reject(0, SkipReason::BadValue, "'" + date + "' is not a date from 1980 to 2200");
+    if (hh < 0 || hh > 23 || mi < 0 || mi > 59 || !(sec >= 0.0 && sec < 61.0))
+      return row.reject(1, SkipReason::BadValue, "'" + clock + "' is not a time of day");
     t_ns = gpst_calendar_to_gps_ns(y, mo, d, hh, mi, sec);
   } else {
     double week, tow;
     if (!row.number(0, week) || !row.number(1, tow)) return false;
+    if (!(week >= 0.0 && week <= 11000.0))
+      return row.reject(0, SkipReason::BadValue, "GPS week " + std::string(f[0]) + " is outside 0 to 11000");
+    if (!(tow >= 0.0 && tow < 7 * kDay_s))
+      return row.reject(1, SkipReason::BadValue, "time of week " + std::string(f[1]) + " is outside a week");
     t_ns = static_cast<std::int64_t>(week) * 7 * kDay_s * 1'000'000'000 + s_to_ns(tow);
   }
   if (utc) t_ns += static_cast<std::int64_t>(kLeapSeconds) * 1'000'000'000;

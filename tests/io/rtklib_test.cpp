@@ -72,6 +72,24 @@ TEST(RtklibPos, WeekAndSecondsWithoutVelocityColumns) {
   EXPECT_FALSE(gps[0].has_velocity);
 }
 
+// Times out of range are damage, skipped as such; GPS ns of them would
+// overflow int64 (found by fuzzing).
+TEST(RtklibPos, TimesOutOfRangeAreSkipped) {
+  const std::string rest = "   40.0966916 -105.1471665  1601.4350   1  25   0.0099   0.0099   0.0100   "
+                           "0.0000   0.0000   0.0000   0.00    0.0\n";
+  const std::string header = "%  GPST                  latitude(deg) longitude(deg)  height(m)   Q  ns   sdn(m)   "
+                             "sde(m)   sdu(m)  sdne(m)  sdeu(m)  sdun(m) age(s)  ratio\n";
+  const auto [cal, cal_report] = read_rtklib_pos(test::write_text(
+      "cal.pos", header + "2025/08/28 17:30539:39.999" + rest + "99999/08/28 17:30:39.999" + rest +
+                     "2025/08/28 17:30:40.000" + rest));
+  EXPECT_EQ(cal.size(), 1u) << cal_report.summary();
+  EXPECT_EQ(cal_report.skipped_for(SkipReason::BadValue), 2u);
+  const auto [week, week_report] = read_rtklib_pos(test::write_text(
+      "week.pos", header + "1e12 408639.749" + rest + "2381 1e300" + rest + "2381 408639.749" + rest));
+  EXPECT_EQ(week.size(), 1u) << week_report.summary();
+  EXPECT_EQ(week_report.skipped_for(SkipReason::BadValue), 2u);
+}
+
 TEST(RtklibPos, EcefSolutionsAreAnError) {
   const std::string path = test::write_text(
       "sol.pos", "%  GPST   x-ecef(m)      y-ecef(m)      z-ecef(m)   Q  ns   sdx(m)   sdy(m)   sdz(m)\n");
