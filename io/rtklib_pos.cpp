@@ -210,6 +210,11 @@ ReadResult<std::vector<GpsSample>> read_rtklib_pos(const std::string& path) {
     } else {
       s.v_n_mps.setZero();
     }
+    // Squares of sigmas or covariances near 1e154 overflow (found by fuzzing).
+    if (!s.sigma_r_n_m.allFinite() || !std::isfinite(s.sigma_v_mps)) {
+      row->reject(*l.at[Sdn], SkipReason::BadValue, "a sigma or covariance is too large");
+      continue;
+    }
     s.t_rx_ns = s.t_ns;
     row->accept();
     last_t = s.t_ns;

@@ -4,7 +4,8 @@
 // file that it accepts again and that writes the same text (the writer and
 // the loader agree on every key). Rotations are the documented exception
 // (config_loader.h: they pass through roll/pitch/yaw, to ~1e-15 per round
-// trip): their degrees are compared to 10 significant digits.
+// trip): their degrees are compared to 1e-9.
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -15,7 +16,7 @@
 
 namespace {
 
-// The text with every "*_rpy_deg = [a, b, c]" value printed to 10 digits.
+// The text with every "*_rpy_deg = [a, b, c]" value rounded to 1e-9 deg.
 std::string rotations_rounded(const std::string& text) {
   std::istringstream in(text);
   std::string out, line;
@@ -27,7 +28,7 @@ std::string rotations_rounded(const std::string& text) {
       for (int i = 0; i < 3; ++i) {
         char* end = nullptr;
         char num[32];
-        std::snprintf(num, sizeof num, " %.10g", std::strtod(p, &end));
+        std::snprintf(num, sizeof num, " %.9f", std::round(std::strtod(p, &end) * 1e9) / 1e9 + 0.0);
         v += num;
         p = end + (*end == ',' ? 1 : 0);
       }
