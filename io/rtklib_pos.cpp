@@ -110,6 +110,7 @@ Eigen::Vector3d bounding_sigma(const double sd[3], double ne, double eu, double 
 }
 
 std::optional<GpsFix> fix_of(double q) {
+  if (!(q >= 1.0 && q <= 6.0)) return std::nullopt;  // and before the cast: 1e97 is no int
   switch (static_cast<int>(q)) {
     case 1: return GpsFix::RtkFixed;
     case 2: return GpsFix::RtkFloat;
