@@ -36,11 +36,11 @@ const Rule kRules[] = {
     {"mag.heading_sigma_deg", "must be positive", [](const FilterConfig& c) { return c.mag.heading_sigma_rad > 0.0; }},
     {"mag.soft_iron", "must be invertible",
      [](const FilterConfig& c) { return std::fabs(c.mag.soft_iron.determinant()) > 1e-6; }},
-    {"gps.huber_probability", "must be 0 (off) or between 0 and gps.gate_probability",
-     [](const FilterConfig& c) {
-       return c.gps.huber_probability == 0.0 ||
-              (c.gps.huber_probability > 0.0 && c.gps.huber_probability < c.gps.gate_probability);
-     }},
+    // At or above the gate it never acts (the gate rejects first): a config
+    // or a recording's header from before the key, with the old gate
+    // 0.9999, keeps the old behaviour instead of being refused.
+    {"gps.huber_probability", "must be 0 (off) or between 0 and 1",
+     [](const FilterConfig& c) { return c.gps.huber_probability >= 0.0 && c.gps.huber_probability < 1.0; }},
     {"mag.gate_probability", "must be between 0 and 1",
      [](const FilterConfig& c) { return c.mag.gate_probability > 0.0 && c.mag.gate_probability < 1.0; }},
     {"mag.fuse_rate_hz", "must be positive", [](const FilterConfig& c) { return c.mag.fuse_rate_hz > 0.0; }},

@@ -44,9 +44,8 @@ const Rejection kRejections[] = {
      "[states]\n\naccel_temp = true\n", 3},
     {"gps.gate_probability", [](FilterConfig& c) { c.gps.gate_probability = 1.0; },
      "[gps]\ngate_probability = 1.0\n", 2},
-    // Down-weighting starts below the gate, or the band between them is empty.
-    {"gps.huber_probability", [](FilterConfig& c) { c.gps.huber_probability = 0.9999999999; },
-     "[gps]\nhuber_probability = 0.9999999999\n", 2},
+    {"gps.huber_probability", [](FilterConfig& c) { c.gps.huber_probability = 1.0; },
+     "[gps]\nhuber_probability = 1.0\n", 2},
     {"gps.sigma_scale_max", [](FilterConfig& c) { c.gps.sigma_scale_max = 0.5; },
      "[gps]\nsigma_scale_max = 0.5\n", 2},
     {"gps.consistency_window", [](FilterConfig& c) { c.gps.consistency_window = -1; },
