@@ -6,6 +6,7 @@
 # navcal: the off-line calibration procedures behind `navtool cal`.
 # navobs: the observability analysis behind `navtool obs`.
 # navallan: the Allan analysis behind `navtool allan`.
+# navstudy: the calibration study behind `navtool study`.
 # navtool: the command, one file per subcommand in tools/navtool/.
 file(GLOB NAVSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(navsim STATIC ${NAVSIM_SOURCES})
@@ -26,6 +27,10 @@ file(GLOB NAVOBS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/obs/*.cpp
 add_library(navobs STATIC ${NAVOBS_SOURCES})
 target_link_libraries(navobs PUBLIC navfilter navruntime navpost)
 
+file(GLOB NAVSTUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
+add_library(navstudy STATIC ${NAVSTUDY_SOURCES})
+target_link_libraries(navstudy PUBLIC navsim navcal navpost navruntime)
+
 file(GLOB NAVALLAN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/allan/*.cpp)
 add_library(navallan STATIC ${NAVALLAN_SOURCES})
 target_link_libraries(navallan PUBLIC navio navpost)
@@ -40,5 +45,5 @@ target_link_libraries(navreplay PUBLIC navruntime navtransport)
 
 file(GLOB NAVTOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/navtool/*.cpp)
 add_executable(navtool ${NAVTOOL_SOURCES})
-target_link_libraries(navtool PRIVATE navsim navobs navcal navpost navallan navreplay navmon navruntime navdrivers CLI11::CLI11)
+target_link_libraries(navtool PRIVATE navstudy navsim navobs navcal navpost navallan navreplay navmon navruntime navdrivers CLI11::CLI11)
 install(TARGETS navtool DESTINATION ${CMAKE_INSTALL_BINDIR})
