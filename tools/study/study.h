@@ -29,7 +29,7 @@ struct StudyResult {
   std::vector<std::string> plots;
 };
 
-/// Writes out_dir/{static,van}/raw.navlog, out_dir/cal-mag/ (mag.csv,
+/// Writes out_dir/{static,van}/raw.navlog and counters_*.txt, out_dir/cal-mag/ (mag.csv,
 /// mag_cal.toml), out_dir/study_table.md and, with plots, the figures.
 StudyResult run_study(const StudyOptions& opt);
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <memory>
 
 #include "runtime/log_inputs.h"
@@ -30,7 +32,8 @@ void find_windows(const sim::Scenario& sc, double duration_s, ScenarioRun& run) 
     if (t1 > t) {
       if (still && t1 - t >= kMinHold_s)
         run.holds.push_back({s.label.empty() ? "rest" : s.label, t + kSettleFraction * (t1 - t), t1});
-      if (s.label == "hard brake") run.events.push_back({s.label, t - kBeforeBrake_s, std::min(t1 + kAfterBrake_s, duration_s)});
+      if (s.label == "hard brake")
+        run.events.push_back({s.label, t - kBeforeBrake_s, std::min(t1 + kAfterBrake_s, duration_s)});
       if (still && grade != 0.0) run.events.push_back({"parked on the ramp", t, t1});
     }
     t += s.duration_s;
@@ -70,8 +73,14 @@ ScenarioRun run_scenario(const sim::Simulation& sim, const MagCorrection& mag, c
   run.duration_s = sim.duration_s;
   run.truth_errors = sim.sensor_truth;
   find_windows(sim.scenario, sim.duration_s, run);
-  for (const StudyCase& c : study_cases())
-    run.cases.push_back(run_case(c, recorded, mag, navlog, truth, output_rate_hz, run.cases.empty() ? &run.gps : nullptr));
+  for (const StudyCase& c : study_cases()) {
+    run.cases.push_back(
+        run_case(c, recorded, mag, navlog, truth, output_rate_hz, run.cases.empty() ? &run.gps : nullptr));
+    const std::string path = dir + "/counters_" + c.name + ".txt";
+    std::ofstream out(path);
+    out << run.cases.back().counters;
+    if (!out) throw std::runtime_error(path + ": cannot write the file");
+  }
   return run;
 }
 

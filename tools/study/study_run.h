@@ -31,15 +31,16 @@ struct CaseRun {
 struct ScenarioRun {
   std::string scenario;
   double duration_s = 0.0;
-  std::vector<GpsSample> gps;           // as decoded from the recording
+  std::vector<GpsSample> gps;                  // as decoded from the recording
   std::vector<sim::SensorTruth> truth_errors;  // the simulated sensor errors
-  std::vector<Window> holds;            // at rest in one attitude (the static test's three)
-  std::vector<Window> events;           // the hard brake and the parking on the ramp, where present
-  std::vector<CaseRun> cases;           // in study_cases() order
+  std::vector<Window> holds;                   // at rest in one attitude (the static test's three)
+  std::vector<Window> events;                  // the hard brake and the parking on the ramp, where present
+  std::vector<CaseRun> cases;                  // in study_cases() order
 };
 
 /// The simulation's recording goes to dir/raw.navlog (dir created); each
-/// case decodes it with the recorded config changed by case_config. Throws
+/// case decodes it with the recorded config changed by case_config, its
+/// filter's counters to dir/counters_CASE.txt. Throws
 /// what the navlog writer and reader or the filter's set-up throw.
 ScenarioRun run_scenario(const sim::Simulation& sim, const MagCorrection& mag, const std::string& dir,
                          double output_rate_hz);
