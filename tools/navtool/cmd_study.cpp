@@ -11,9 +11,9 @@ namespace {
 
 int study_run(const study::StudyOptions& o) {
   const study::StudyResult r = study::run_study(o);
-  std::cout << "IMU off-line calibration: the card's polynomials of equations 2 and 3 with charge injection "
-               "(the recording's calibration file, [paper]); without it: its [manufacturer] scale and bias\n"
-            << r.mag_summary << "\n\n"
+  std::cout << "off-line calibration (without it: the card's manufacturer scale and bias, the magnetometer "
+               "uncalibrated):\n"
+            << r.imu_summary << "\n" << r.mag_summary << "\n\n"
             << study::table_markdown(r.table) << "\nwrote " << o.out_dir << "/study_table.md\n";
   for (const std::string& p : r.plots) std::cout << "plot: " << p << "\n";
   return 0;
@@ -34,6 +34,8 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   sub->add_option("--drive-duration", o->drive_s, "simulated time of the drive in s (default: its own)");
   sub->add_option("--rate", o->output_rate_hz, "solution rate of the study (Hz)")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_flag("--true-imu-calibration", o->true_imu_calibration,
+                "off-line IMU calibration: the simulator's true coefficients instead of navtool cal's fit");
   sub->add_flag("--no-plot", [o](std::int64_t) { o->plots = false; }, "no PNG figures (no gnuplot needed)");
   set_action(sub, [o] { return study_run(*o); });
 });

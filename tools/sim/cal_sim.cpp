@@ -258,10 +258,11 @@ bool is_calibration_scenario(const std::string& name) {
   return false;
 }
 
-std::string simulate_calibration(const std::string& name, std::uint64_t seed, const std::string& dir) {
+std::string simulate_calibration(const std::string& name, std::uint64_t seed, const std::string& dir,
+                                 const drv::ImuCalibration* card) {
   if (!is_calibration_scenario(name)) throw std::invalid_argument("unknown calibration scenario " + name);
   std::filesystem::create_directories(dir);
-  const drv::ImuCalibration cal = true_imu_calibration();
+  const drv::ImuCalibration cal = card ? *card : true_imu_calibration();
   const std::string d = dir + "/";
   std::ostringstream s;
   if (name == "cal-tilt") {

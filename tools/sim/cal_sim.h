@@ -45,6 +45,10 @@ bool is_calibration_scenario(const std::string& name);
 
 /// Writes the files of scenario `name` into dir (created). Returns a
 /// one-paragraph summary. Throws std::invalid_argument for an unknown name.
-std::string simulate_calibration(const std::string& name, std::uint64_t seed, const std::string& dir);
+/// The IMU scenarios simulate `card` when given (e.g. the ADC card of a
+/// simulated drive, for its own tilt and turn tables), else
+/// true_imu_calibration().
+std::string simulate_calibration(const std::string& name, std::uint64_t seed, const std::string& dir,
+                                 const drv::ImuCalibration* card = nullptr);
 
 }  // namespace navd::sim

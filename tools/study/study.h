@@ -20,12 +20,15 @@ struct StudyOptions {
   double static_s = 0.0, drive_s = 0.0;  // <= 0: the scenarios' durations
   double output_rate_hz = 10.0;
   bool plots = true;
+  // The IMU's off-line calibration: navtool cal on the card's simulated
+  // tilt and turn tables, or (true) the simulator's own coefficients.
+  bool true_imu_calibration = false;
 };
 
 struct StudyResult {
   ScenarioRun static_run, drive;
   StudyTable table;
-  std::string mag_summary;
+  std::string imu_summary, mag_summary;
   std::vector<std::string> plots;
 };
 

@@ -1,12 +1,17 @@
 #include "tools/study/study_cases.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <sstream>
 
 #include "runtime/magnetic_setup.h"
+#include "drivers/imu/calibration_file.h"
 #include "tools/cal/cal_csv.h"
 #include "tools/cal/mag_cal_file.h"
 #include "tools/cal/mag_fit.h"
+#include "tools/cal/tables.h"
 #include "tools/sim/cal_sim.h"
 
 namespace navd::study {
@@ -48,10 +53,40 @@ MagCorrection offline_mag_calibration(const NavdConfig& cfg, std::uint64_t seed,
   return {f.b_nT, f.soft_iron()};
 }
 
-NavdConfig case_config(const NavdConfig& recorded, const StudyCase& c, const MagCorrection& mag,
-                       double output_rate_hz) {
+std::string offline_imu_calibration(const drv::ImuCalibration& card, std::uint64_t seed, const std::string& dir,
+                                    std::string& summary) {
+  sim::simulate_calibration("cal-tilt", seed, dir, &card);
+  sim::simulate_calibration("cal-turn", seed, dir, &card);
+  const cal::InertialResult accel = cal::calibrate_tilt_table(dir + "/tilt.csv", sim::calibration_site());
+  const cal::InertialResult gyro = cal::calibrate_turn_table(dir + "/turn.csv", sim::calibration_site().lat_rad);
+  drv::ImuCalibration c = card;
+  std::ostringstream s;
+  s.precision(3);
+  s << "IMU: navtool cal accel on " << accel.positions.size() << " tilt-table positions and gyro on "
+    << gyro.positions.size() << " turn-table positions of the recorded card (" << dir
+    << "), residual RMS per axis, equations 2 / 3 against the manufacturer's scale and bias:";
+  for (const cal::InertialResult* r : {&accel, &gyro}) {
+    cal::store(*r, c);
+    const bool is_accel = r->sensor == cal::Sensor::Accel;
+    const std::string report = dir + (is_accel ? "/accel_fit.txt" : "/gyro_fit.txt");
+    std::ofstream out(report);
+    out << cal::describe(*r);
+    if (!out) throw std::runtime_error(report + ": cannot write the file");
+    s << (is_accel ? " accel" : "; gyro");
+    for (const cal::AxisResult& a : r->axes) s << " " << a.paper.rms() << " / " << a.mfr.rms();
+    s << (is_accel ? " m/s^2" : " rad/s");
+  }
+  const std::string file = std::filesystem::absolute(dir + "/calibration.toml").string();
+  drv::write_calibration_file(c, file);
+  summary = s.str() + "; " + file;
+  return file;
+}
+
+NavdConfig case_config(const NavdConfig& recorded, const StudyCase& c, const std::string& imu_file,
+                       const MagCorrection& mag, double output_rate_hz) {
   NavdConfig cfg = recorded;
   cfg.devices.imu.model = c.offline ? drv::CalibrationModel::Paper : drv::CalibrationModel::Manufacturer;
+  if (c.offline) cfg.devices.imu_calibration_file = imu_file;
   MagConfig& m = cfg.filter.mag;
   if (c.offline) {
     m.hard_iron_nT = mag.hard_iron_nT;

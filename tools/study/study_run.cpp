@@ -41,10 +41,10 @@ void find_windows(const sim::Scenario& sc, double duration_s, ScenarioRun& run) 
   }
 }
 
-CaseRun run_case(const StudyCase& c, const NavdConfig& recorded, const MagCorrection& mag,
-                 const std::string& navlog, const io::NavTable& truth, double output_rate_hz,
-                 std::vector<GpsSample>* gps_out) {
-  const NavdConfig wanted = case_config(recorded, c, mag, output_rate_hz);
+CaseRun run_case(const StudyCase& c, const NavdConfig& recorded, const std::string& imu_file,
+                 const MagCorrection& mag, const std::string& navlog, const io::NavTable& truth,
+                 double output_rate_hz, std::vector<GpsSample>* gps_out) {
+  const NavdConfig wanted = case_config(recorded, c, imu_file, mag, output_rate_hz);
   runtime::LogInputs log = runtime::read_log_inputs(wanted, navlog);
   const NavdConfig cfg = runtime::config_for_decoded(wanted, log.calibration);
   std::unique_ptr<MagneticReference> ref;
@@ -55,14 +55,14 @@ CaseRun run_case(const StudyCase& c, const NavdConfig& recorded, const MagCorrec
   sinks.solution = [&table](const Solution& s) { table.add(s); };
   const runtime::FeedResult r = runtime::run_inputs(cfg, ref.get(), log.inputs, {}, sinks);
   if (gps_out) *gps_out = log.inputs.gps;
-  CaseRun out{c, table.table(), post::evaluate(truth, table.table(), 0.0), runtime::run_summary(r)};
-  return out;
+  return {c, table.table(), post::evaluate(truth, table.table(), 0.0), runtime::run_summary(r),
+          log.calibration_source};
 }
 
 }  // namespace
 
-ScenarioRun run_scenario(const sim::Simulation& sim, const MagCorrection& mag, const std::string& dir,
-                         double output_rate_hz) {
+ScenarioRun run_scenario(const sim::Simulation& sim, const std::string& imu_file, const MagCorrection& mag,
+                         const std::string& dir, double output_rate_hz) {
   std::filesystem::create_directories(dir);
   const std::string navlog = dir + "/raw.navlog";
   sim::write_raw_navlog(sim, navlog);
@@ -75,10 +75,10 @@ ScenarioRun run_scenario(const sim::Simulation& sim, const MagCorrection& mag, c
   find_windows(sim.scenario, sim.duration_s, run);
   for (const StudyCase& c : study_cases()) {
     run.cases.push_back(
-        run_case(c, recorded, mag, navlog, truth, output_rate_hz, run.cases.empty() ? &run.gps : nullptr));
+        run_case(c, recorded, imu_file, mag, navlog, truth, output_rate_hz, run.cases.empty() ? &run.gps : nullptr));
     const std::string path = dir + "/counters_" + c.name + ".txt";
     std::ofstream out(path);
-    out << run.cases.back().counters;
+    out << "IMU calibration: " << run.cases.back().calibration_source << "\n" << run.cases.back().counters;
     if (!out) throw std::runtime_error(path + ": cannot write the file");
   }
   return run;

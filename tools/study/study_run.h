@@ -26,6 +26,7 @@ struct CaseRun {
   io::NavTable solution;  // solution.csv's columns at the study's output rate
   post::EvalResult eval;  // against the truth, every epoch
   std::string counters;   // the filter's update counters (runtime::run_summary)
+  std::string calibration_source;  // the IMU calibration it was decoded with (file, or the navlog's header)
 };
 
 struct ScenarioRun {
@@ -39,10 +40,11 @@ struct ScenarioRun {
 };
 
 /// The simulation's recording goes to dir/raw.navlog (dir created); each
-/// case decodes it with the recorded config changed by case_config, its
+/// case decodes it with the recorded config changed by case_config (imu_file
+/// and mag: the off-line calibrations), its
 /// filter's counters to dir/counters_CASE.txt. Throws
 /// what the navlog writer and reader or the filter's set-up throw.
-ScenarioRun run_scenario(const sim::Simulation& sim, const MagCorrection& mag, const std::string& dir,
-                         double output_rate_hz);
+ScenarioRun run_scenario(const sim::Simulation& sim, const std::string& imu_file, const MagCorrection& mag,
+                         const std::string& dir, double output_rate_hz);
 
 }  // namespace navd::study
