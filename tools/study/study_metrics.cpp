@@ -166,6 +166,10 @@ std::string table_markdown(const StudyTable& t) {
     s << std::setprecision(p) << v.x() << " " << v.y() << " " << v.z();
   };
   const auto attitudes = [&s](const char* first, const std::vector<AttitudeRow>& rows) {
+    if (rows.empty()) {
+      s << "(no " << first << " in the simulated time)\n";
+      return;
+    }
     s << "| " << first << " | case | roll deg | pitch deg | roll error deg | pitch error deg | max error deg | heading error deg |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const AttitudeRow& r : rows)
