@@ -17,6 +17,7 @@
 #include "daemon/sensor_thread.h"
 #include "drivers/imu/calibration_file.h"
 #include "drivers/navlog/navlog_writer.h"
+#include "runtime/calibration_prior.h"
 #include "runtime/log_inputs.h"
 #include "runtime/magnetic_setup.h"
 #include "runtime/sensor_set.h"
@@ -43,7 +44,10 @@ drv::ImuCalibration live_calibration(const NavdConfig& cfg) {
     log(Priority::Warning, "no [imu.device] calibration_file: the card's volts go through the default calibration");
     return {};
   }
-  return runtime::choose_calibration(cfg, "", "").calibration;
+  drv::ImuCalibration cal = runtime::choose_calibration(cfg, "", "").calibration;
+  const std::string prior = runtime::describe(runtime::uncertainty_at_rest(cfg, cal));
+  if (!prior.empty()) log(Priority::Info, prior);
+  return cal;
 }
 
 sigset_t handled_signals() {

@@ -101,12 +101,17 @@ void prior_covariance(const FilterConfig& cfg, const StateLayout& L, const Eigen
   var(Block::Vel, a.velocity_sigma_mps);
   const Eigen::Vector3d att_var(rp_sigma * rp_sigma, rp_sigma * rp_sigma, a.heading_sigma_rad * a.heading_sigma_rad);
   P.block<3, 3>(L.at(Block::Att), L.at(Block::Att)) = C_n_e * att_var.asDiagonal() * C_n_e.transpose();
-  var(Block::AccelBias, imu.accel_bias_sigma_mps2);
-  var(Block::GyroBias, imu.gyro_bias_sigma_radps);
-  var(Block::AccelScale, imu.accel_scale_sigma);
-  var(Block::AccelNonorth, imu.accel_nonorth_sigma);
-  var(Block::GyroScale, imu.gyro_scale_sigma);
-  var(Block::GyroMisalign, imu.gyro_misalign_sigma);
+  // The config's sigma plus the calibration's own variance, per axis.
+  const auto imu_var = [&](Block b, double sigma, const auto& calibration_var) {
+    if (L.has(b)) P.diagonal().segment(L.at(b), block_size(b)).array() = sigma * sigma + calibration_var.array();
+  };
+  const CalibrationPrior& c = imu.calibration_prior;
+  imu_var(Block::AccelBias, imu.accel_bias_sigma_mps2, c.accel_bias_var_mps2_2);
+  imu_var(Block::GyroBias, imu.gyro_bias_sigma_radps, c.gyro_bias_var_radps_2);
+  imu_var(Block::AccelScale, imu.accel_scale_sigma, c.accel_scale_var);
+  imu_var(Block::AccelNonorth, imu.accel_nonorth_sigma, c.accel_nonorth_var);
+  imu_var(Block::GyroScale, imu.gyro_scale_sigma, c.gyro_scale_var);
+  imu_var(Block::GyroMisalign, imu.gyro_misalign_sigma, c.gyro_misalign_var);
   var(Block::AccelTemp, imu.temp_initial_sigma_C);
   var(Block::MagBias, cfg.mag.bias_sigma_nT);
   var(Block::LeverArm, cfg.gps.lever_arm_sigma_m);

@@ -35,6 +35,21 @@ struct StateSelection {
   bool gps_time_offset = false;
 };
 
+// The off-line calibration's own uncertainty as variances of the sensor-error
+// states, in each block's order (docs/filter.md, "Initial covariance"; the
+// runtime fills it from the calibration file's covariance). They add to the
+// squares of ImuConfig's initial sigmas, which then stand for what changes
+// after the calibration (turn-on repeatability, ageing). Zero for inputs that
+// come already in physical units.
+struct CalibrationPrior {
+  Eigen::Vector3d accel_bias_var_mps2_2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_bias_var_radps_2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_scale_var = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_nonorth_var = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_scale_var = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 6, 1> gyro_misalign_var = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
 struct ImuConfig {
   double rate_hz = 200.0;
   // Longer intervals between samples are not integrated: the delayed filter
@@ -58,6 +73,7 @@ struct ImuConfig {
   double gyro_scale_sigma = 1e-4;
   double gyro_misalign_sigma = 1e-4;
   double param_process = 0.0;  // random-walk rate of scale and misalignment terms (1/sqrt(s))
+  CalibrationPrior calibration_prior;
   // Accelerometer temperatures (the paper's 18-state set).
   double temp_initial_sigma_C = 1.0;
   double temp_process_C_per_sqrts = 0.05;

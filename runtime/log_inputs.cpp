@@ -4,6 +4,7 @@
 
 #include "config/thermal_rule.h"
 #include "drivers/navlog/navlog_reader.h"
+#include "runtime/calibration_prior.h"
 #include "runtime/sensor_set.h"
 
 namespace navd::runtime {
@@ -63,7 +64,10 @@ LogInputs read_log_inputs(const NavdConfig& cfg, const std::string& navlog_path)
   std::ostringstream s;
   s << navlog_path << ": " << reader.stats().records << " records;";
   for (const auto& [stream, n] : per_stream) s << " stream " << stream << ": " << n << ';';
-  s << " calibration from " << out.calibration_source << "\n" << sensors.counters();
+  s << " calibration from " << out.calibration_source << "\n";
+  const std::string prior = describe(uncertainty_at_rest(cfg, out.calibration));
+  if (!prior.empty()) s << prior << "\n";
+  s << sensors.counters();
   out.summary = s.str();
   if (!sensors.imu().device_warning().empty()) out.warnings.push_back(sensors.imu().device_warning());
   for (const auto& [stream, n] : unused)
@@ -83,6 +87,7 @@ LogInputs read_log_inputs(const NavdConfig& cfg, const std::string& navlog_path)
 NavdConfig config_for_decoded(const NavdConfig& cfg, const drv::ImuCalibration& cal) {
   NavdConfig c = cfg;
   if (cal.accel_thermal.order > 0) c.filter.imu.thermal = cal.accel_thermal;
+  c.filter.imu.calibration_prior = calibration_prior(uncertainty_at_rest(cfg, cal));
   return c;
 }
 

@@ -33,7 +33,10 @@ LogInputs read_log_inputs(const NavdConfig& cfg, const std::string& navlog_path)
 
 /// The config the filter runs with on decoded samples: the filter's thermal
 /// model is the calibration's (for its temperature states; the decoder
-/// removed the bias itself otherwise, config/thermal_rule.h).
+/// removed the bias itself otherwise, config/thermal_rule.h), and its initial
+/// sensor-error covariance includes the calibration's uncertainty
+/// (runtime/calibration_prior.h). Throws std::invalid_argument for a
+/// calibration whose uncertainty is undefined.
 NavdConfig config_for_decoded(const NavdConfig& cfg, const drv::ImuCalibration& cal);
 
 }  // namespace navd::runtime

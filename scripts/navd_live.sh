@@ -45,14 +45,18 @@ navd_live() {
   # NAVD_RT_PRIORITY=P: the vehicle's real-time settings (docs/daemon.md):
   # memory locked, the filter thread at SCHED_FIFO P, the driver threads one
   # above it, so that a sample is read as soon as it is there.
+  # NAVD_RT_DRIVERS=0 leaves the driver threads at SCHED_OTHER: they then find
+  # a whole response per wake-up instead of waking for each partial write.
   local rt=()
   if [ -n "${NAVD_RT_PRIORITY:-}" ]; then
     rt=(-e "/^\[threads\]/,/^\[/ s/^mlockall = .*/mlockall = true/"
       -e "/^\[threads.filter\]/,/^\[/ s/^priority = .*/priority = $NAVD_RT_PRIORITY/")
     local t
-    for t in imu gps mag; do
-      rt+=(-e "/^\[threads.$t\]/,/^\[/ s/^priority = .*/priority = $((NAVD_RT_PRIORITY + 1))/")
-    done
+    if [ "${NAVD_RT_DRIVERS:-1}" != 0 ]; then
+      for t in imu gps mag; do
+        rt+=(-e "/^\[threads.$t\]/,/^\[/ s/^priority = .*/priority = $((NAVD_RT_PRIORITY + 1))/")
+      done
+    fi
   fi
   sed -e 's/^host = .*/host = "127.0.0.1"/' \
     -e "/^\[imu.device\]/,/^\[/ s/^port = .*/port = $imu_port/" \

@@ -6,19 +6,11 @@
 namespace navd::drv {
 namespace {
 
-
-Monomials d_du(double u, double v, double w) {
-  return {0, 1, 2 * u, 3 * u * u, 4 * u * u * u, 0, 0, 0, 0, v, w, 0};
-}
-Monomials d_dv(double u, double v, double w) { return {0, 0, 0, 0, 0, 1, 2 * v, 0, 0, u, 0, w}; }
-Monomials d_dw(double u, double v, double w) { return {0, 0, 0, 0, 0, 0, 0, 1, 2 * w, 0, u, v}; }
-
 double dot(const std::array<double, kPolyTerms>& c, const Monomials& m) {
   double s = 0.0;
   for (int j = 0; j < kPolyTerms; ++j) s += c[j] * m[j];
   return s;
 }
-
 
 bool mapped(const std::array<int, 3>& ch) {
   return ch[0] != AdcImuConfig::kNone && ch[1] != AdcImuConfig::kNone &&

@@ -48,6 +48,12 @@ using Monomials = std::array<double, kPolyTerms>;
 inline Monomials equation2_monomials(double u, double v, double w) {
   return {1.0, u, u * u, u * u * u, u * u * u * u, v, v * v, w, w * w, u * v, u * w, v * w};
 }
+/// Their derivatives by u, v and w.
+inline Monomials d_du(double u, double v, double w) {
+  return {0, 1, 2 * u, 3 * u * u, 4 * u * u * u, 0, 0, 0, 0, v, w, 0};
+}
+inline Monomials d_dv(double u, double v, double w) { return {0, 0, 0, 0, 0, 1, 2 * v, 0, 0, u, 0, w}; }
+inline Monomials d_dw(double u, double v, double w) { return {0, 0, 0, 0, 0, 0, 0, 1, 2 * w, 0, u, v}; }
 
 /// One axis' fitted coefficients in its model's term order, with their covariance.
 struct AxisFit {
@@ -85,6 +91,7 @@ class TriadPolynomial {
   TriadPolynomial(const std::array<AxisFit, 3>& fits, const std::array<int, N>& terms) {
     set(fits, terms.data(), N);
   }
+  TriadPolynomial(const std::array<AxisFit, 3>& fits, const int* terms, std::size_t n) { set(fits, terms, n); }
   /// Physical value of the three axes from their volts.
   Eigen::Vector3d operator()(const Eigen::Vector3d& v_V) const;
   /// d output_i / d v_j.

@@ -142,5 +142,14 @@ TEST(CalBadInput, MagnetometerNotTurnedOrTooFewSamples) {
   expect_refused(d, "mag --in " + d + "/inf.csv --field-nT 49000", "inf.csv:41: column mag_x_nT");
 }
 
+TEST(CalBadInput, ASiteCoordinateTheProcedureUsesIsRequired) {
+  const std::string d = out_dir("site");
+  const std::string tilt = scenario_dir("cal-tilt") + "/tilt.csv";
+  expect_refused(d, "accel --in " + tilt + " --lat-deg 52", "--h-m: the site's height above the ellipsoid is required");
+  expect_refused(d, "accel --in " + tilt + " --h-m 45", "--lat-deg: the site's latitude is required");
+  expect_refused(d, "mag --in " + scenario_dir("cal-mag") + "/mag.csv --lat-deg 52 --h-m 45 --date 2026.95",
+                 "--lon-deg: the site's longitude is required");
+}
+
 }  // namespace
 }  // namespace navd::test

@@ -4,6 +4,8 @@
 // calibration file's [thermal] rows, the orders configurable.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "drivers/imu/calibration_file.h"
 #include "tests/cal/cal_fixtures.h"
 #include "tools/cal/thermal_fit.h"
@@ -51,10 +53,16 @@ TEST(Thermal, NavtoolWritesTheOrdersAsked) {
   const CommandResult res =
       navtool("cal thermal --in " + scenario_dir("cal-thermal") + "/thermal.csv --cal " + d +
               "/base.toml --lat-deg 52 --lon-deg 4.37 --h-m 45 "
-              "--accel-order 2 --gyro-order 1 --out " +
+              "--accel-order 2 --gyro-order 1 --plot " + d + "/plots --out " +
               d + "/cal.toml");
   ASSERT_EQ(res.status, 0) << res.output;
   EXPECT_NE(res.output.find("hysteresis"), std::string::npos);
+  for (const char* png : {"/plots/thermal_accel.png", "/plots/thermal_gyro.png"}) {
+    std::ifstream in(d + png, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << "--plot writes " << png;
+  }
   const drv::ImuCalibration c = drv::read_calibration(d + "/cal.toml");
   EXPECT_EQ(c.accel_thermal.order, 2);
   EXPECT_EQ(c.gyro_thermal.order, 1);

@@ -36,12 +36,6 @@ LinearFit fit_poly(const std::vector<double>& T, const std::vector<double>& e,
   }
 }
 
-double eval(const LinearFit& f, double dT) {
-  double y = 0.0, p = 1.0;
-  for (Eigen::Index k = 0; k < f.c.size(); ++k, p *= dT) y += f.c(k) * p;
-  return y;
-}
-
 ThermalAxis fit_axis(const std::vector<double>& T, const std::vector<double>& e,
                      const std::vector<std::size_t>& all, const std::vector<std::size_t>& up,
                      const std::vector<std::size_t>& down, int order, double T_ref, const std::string& what) {
@@ -59,13 +53,19 @@ ThermalAxis fit_axis(const std::vector<double>& T, const std::vector<double>& e,
   const double lo = std::max(lu, ld), hi = std::min(hu, hd);
   for (int k = 0; k <= 100; ++k) {
     const double t = lo + (hi - lo) * k / 100.0;
-    const double d = std::abs(eval(a.heating, t - T_ref) - eval(a.cooling, t - T_ref));
+    const double d = std::abs(thermal_poly(a.heating, t - T_ref) - thermal_poly(a.cooling, t - T_ref));
     if (d > a.hysteresis) a.hysteresis = d, a.hysteresis_at_C = t;
   }
   return a;
 }
 
 }  // namespace
+
+double thermal_poly(const LinearFit& f, double dT) {
+  double y = 0.0, p = 1.0;
+  for (Eigen::Index k = 0; k < f.c.size(); ++k, p *= dT) y += f.c(k) * p;
+  return y;
+}
 
 ThermalResult fit_thermal(const std::string& path, const drv::ImuCalibration& cal, const ThermalOptions& o) {
   const CalCsv in(path, {"t_s", "temp_C", "v_ax_V", "v_ay_V", "v_az_V", "v_gx_V", "v_gy_V", "v_gz_V"});
@@ -96,16 +96,20 @@ ThermalResult fit_thermal(const std::string& path, const drv::ImuCalibration& ca
   }
   // Heating or cooling from the temperature change over +-30 s.
   std::vector<std::size_t> all(n), up, down;
+  r.phase.assign(n, 0);
   std::size_t lo = 0, hi = 0;
   for (std::size_t k = 0; k < n; ++k) {
     all[k] = k;
     while (t[lo] < t[k] - 30.0) ++lo;
     while (hi + 1 < n && t[hi + 1] <= t[k] + 30.0) ++hi;
     const double rate = t[hi] > t[lo] ? (T[hi] - T[lo]) / (t[hi] - t[lo]) * 60.0 : 0.0;
-    if (rate > kThermalRateThreshold_C_per_min)
+    if (rate > kThermalRateThreshold_C_per_min) {
       up.push_back(k);
-    else if (rate < -kThermalRateThreshold_C_per_min)
+      r.phase[k] = 1;
+    } else if (rate < -kThermalRateThreshold_C_per_min) {
       down.push_back(k);
+      r.phase[k] = -1;
+    }
   }
   r.heating = static_cast<int>(up.size());
   r.cooling = static_cast<int>(down.size());
@@ -116,6 +120,9 @@ ThermalResult fit_thermal(const std::string& path, const drv::ImuCalibration& ca
                                 " cooling samples");
   r.T_min_C = *std::min_element(T.begin(), T.end());
   r.T_max_C = *std::max_element(T.begin(), T.end());
+  r.temp_C = T;
+  r.accel_error_mps2 = ea;
+  r.gyro_error_radps = eg;
   for (int i = 0; i < 3; ++i) {
     r.accel[i] = fit_axis(T, ea[i], all, up, down, o.accel_order, o.reference_C,
                           std::string("accelerometer ") + kAxisNames[i]);

@@ -42,7 +42,15 @@ struct ThermalResult {
   std::array<ThermalAxis, 3> accel, gyro;
   int samples = 0, heating = 0, cooling = 0;
   double T_min_C = 0.0, T_max_C = 0.0;
+  // Per sample, for the plots: the temperature, +1 heating / -1 cooling / 0,
+  // and the output errors before the thermal model (after: all.residual).
+  std::vector<double> temp_C;
+  std::vector<int> phase;
+  std::array<std::vector<double>, 3> accel_error_mps2, gyro_error_radps;
 };
+
+/// e(T) of a fit at T - T_ref.
+double thermal_poly(const LinearFit& f, double dT_C);
 
 /// Throws std::invalid_argument (too few samples, a temperature range too
 /// small for the order, no heating or no cooling part) or io::FormatError.

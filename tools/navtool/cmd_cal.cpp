@@ -28,18 +28,31 @@
 namespace navd::tool {
 namespace {
 
+// The site. Each coordinate is required where the procedure uses it: a
+// silent default height of 0 would move normal gravity by 3e-4 m/s^2 per
+// 100 m, the size of a tilt table's residuals. The unused ones are accepted so
+// that one site line serves every procedure.
 struct SiteArgs {
-  double lat_deg = NAN, lon_deg = 0.0, h_m = 0.0;
+  double lat_deg = NAN, lon_deg = NAN, h_m = NAN;
+  bool need_lon = false, need_h = false;
   Geodetic site() const {
-    if (!std::isfinite(lat_deg)) throw CLI::ValidationError("--lat-deg", "the site's latitude is required");
-    return {lat_deg * kDegToRad, lon_deg * kDegToRad, h_m};
+    const auto require = [](double v, const char* flag, const char* what) {
+      if (!std::isfinite(v)) throw CLI::ValidationError(flag, std::string("the site's ") + what + " is required");
+    };
+    require(lat_deg, "--lat-deg", "latitude");
+    if (need_lon) require(lon_deg, "--lon-deg", "longitude");
+    if (need_h) require(h_m, "--h-m", "height above the ellipsoid");
+    return {lat_deg * kDegToRad, std::isfinite(lon_deg) ? lon_deg * kDegToRad : 0.0, std::isfinite(h_m) ? h_m : 0.0};
   }
 };
 
-void add_site(CLI::App* sub, SiteArgs& s, bool lon) {
-  sub->add_option("--lat-deg", s.lat_deg, "latitude of the site (deg)")->check(CLI::Range(-90.0, 90.0));
-  if (lon) sub->add_option("--lon-deg", s.lon_deg, "longitude of the site (deg)")->capture_default_str();
-  sub->add_option("--h-m", s.h_m, "height of the site above the ellipsoid (m)")->capture_default_str();
+void add_site(CLI::App* sub, SiteArgs& s, bool need_lon, bool need_h) {
+  s.need_lon = need_lon, s.need_h = need_h;
+  const auto use = [](bool needed) { return needed ? " (required)" : " (not used here)"; };
+  sub->add_option("--lat-deg", s.lat_deg, "latitude of the site (deg; required)")->check(CLI::Range(-90.0, 90.0));
+  sub->add_option("--lon-deg", s.lon_deg, std::string("longitude of the site (deg)") + use(need_lon))
+      ->check(CLI::Range(-180.0, 360.0));
+  sub->add_option("--h-m", s.h_m, std::string("height of the site above the ellipsoid (m)") + use(need_h));
 }
 
 struct ImuArgs {
@@ -108,6 +121,7 @@ int cal_thermal(const ThermalArgs& a) {
   drv::ImuCalibration c = drv::read_calibration(a.cal);
   const cal::ThermalResult r = cal::fit_thermal(a.imu.in, c, o);
   std::cout << cal::describe(r);
+  if (!a.imu.plot.empty()) std::cout << "plot: " << cal::plot_thermal(r, a.imu.plot) << "\n";
   cal::store(r, c);
   return finish(c, a.imu.out);
 }
@@ -218,13 +232,13 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   auto* accel = cal->add_subcommand("accel", "Tilt table: equation 2 for the accelerometers");
   auto ia = std::make_shared<ImuArgs>();
   add_imu_options(accel, *ia, "tilt.csv: roll_deg,pitch_deg,v_ax_V,v_ay_V,v_az_V");
-  add_site(accel, ia->site, true);
+  add_site(accel, ia->site, false, true);
   leaf_actions()[accel] = [ia] { return cal_accel(*ia); };
 
   auto* gyro = cal->add_subcommand("gyro", "Turn table: equation 3 for the gyros");
   auto ig = std::make_shared<ImuArgs>();
   add_imu_options(gyro, *ig, "turn.csv: axis,rate_dps,v_gx_V,v_gy_V,v_gz_V");
-  add_site(gyro, ig->site, false);
+  add_site(gyro, ig->site, false, false);
   leaf_actions()[gyro] = [ig] { return cal_gyro(*ig); };
 
   auto* thermal = cal->add_subcommand("thermal", "Thermal chamber: output against temperature, hysteresis");
@@ -242,8 +256,9 @@ NAVTOOL_COMMAND([](CLI::App& app) {
       ->check(CLI::Range(1, ThermalModel::kMaxOrder))
       ->capture_default_str();
   thermal->add_option("--ref-C", it->opt.reference_C, "reference temperature T_ref")->capture_default_str();
+  thermal->add_option("--plot", it->imu.plot, "directory for PNG plots of the error against temperature (gnuplot)");
   thermal->add_flag("--manufacturer", it->manufacturer, "convert with the scale-and-bias model");
-  add_site(thermal, it->imu.site, true);
+  add_site(thermal, it->imu.site, false, true);
   leaf_actions()[thermal] = [it] { return cal_thermal(*it); };
 
   auto* mag = cal->add_subcommand("mag", "Magnetometer: the two-step method (no attitude reference)");
@@ -251,7 +266,7 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   mag->add_option("--in", im->in, "mag.csv: t_s,mag_x_nT,mag_y_nT,mag_z_nT (raw)")->required();
   mag->add_option("--out", im->out, "magnetometer calibration file to write")->required();
   mag->add_option("--field-nT", im->field_nT, "reference field magnitude (nT)")->check(CLI::PositiveNumber);
-  add_site(mag, im->site, true);
+  add_site(mag, im->site, true, true);
   mag->add_option("--date", im->date, "date of the reference field: YYYY-MM-DD or a decimal year");
   mag->add_option("--model", im->model, "magnetic model (docs/magnetic.md)")->capture_default_str();
   mag->add_option("--model-dir", im->model_dir, "directory of the magnetic model");
