@@ -23,6 +23,14 @@ std::vector<int> drop_order(Sensor s) {
   return cols;
 }
 
+// The total degree of each of the sensor's monomials (equation 2's order).
+std::vector<int> degrees(Sensor s) {
+  constexpr int kDegree[drv::kPolyTerms] = {0, 1, 2, 3, 4, 1, 2, 1, 2, 2, 2, 2};
+  std::vector<int> d;
+  for (const int t : model_terms(s)) d.push_back(kDegree[t]);
+  return d;
+}
+
 const char* unit(Sensor s) { return s == Sensor::Accel ? "m/s^2" : "rad/s"; }
 
 drv::Monomials monomials(const Eigen::Vector3d& v, int axis) {
@@ -65,7 +73,7 @@ std::array<AxisResult, 3> fit_axes(const std::vector<Position>& pos, Sensor s) {
     try {
       Eigen::MatrixXd noise;
       const Eigen::MatrixXd A = design(pos, i, terms, &noise);
-      out[i].paper = fit_linear(A, y, names, drop_order(s), noise);
+      out[i].paper = fit_linear(A, y, names, drop_order(s), noise, degrees(s));
       Eigen::MatrixXd noise_mfr;
       const Eigen::MatrixXd Am = design(pos, i, mfr_terms, &noise_mfr);
       out[i].mfr = fit_linear(Am, y, {"C0", "C1"}, {}, noise_mfr);
@@ -158,6 +166,9 @@ InertialResult fit_inertial(std::vector<Position> positions, Sensor sensor) {
     if (!fixed.empty())
       r.messages.push_back(std::string(sensor == Sensor::Accel ? "accelerometer " : "gyro ") + kAxisNames[i] +
                            ": " + fixed + " not identifiable from these positions: fixed at 0");
+    for (const std::string& note : r.axes[i].paper.notes)
+      r.messages.push_back(std::string(sensor == Sensor::Accel ? "accelerometer " : "gyro ") + kAxisNames[i] +
+                           ": " + note);
   }
   r.positions = std::move(positions);
   return r;
