@@ -156,13 +156,13 @@ LinearFit fit_linear(const Eigen::MatrixXd& A, const Eigen::VectorXd& y,
     for (int b = 0; b < p; ++b)
       f.covariance(keep[a], keep[b]) = f.sigma * f.sigma * cov_s(a, b) / (scale(a) * scale(b));
   }
-  // Each held column as a consider parameter: c_kept + J c_h is what the fit
-  // returns, J = -(A_k^T A_k)^-1 A_k^T a_h; the estimation error's covariance
-  // gains J J^T, -J (with the held one) and 1 (its own), times prior^2.
+  // Each held column as a consider parameter: the fit returns c_kept + J c_h,
+  // J = (A_k^T A_k)^-1 A_k^T a_h, and 0 for c_h; the estimation error's
+  // covariance gains J J^T, -J (with the held one) and 1 (its own), times prior^2.
   for (std::size_t k = 0; k < held.size(); ++k) {
     const int h = held[k];
     const double prior = consider_prior(f.c, f.fitted, degree, h, partners[k]);
-    const Eigen::VectorXd js = -qr.solve(A.col(h));
+    const Eigen::VectorXd js = qr.solve(A.col(h));
     Eigen::VectorXd J = Eigen::VectorXd::Zero(n);
     for (int a = 0; a < p; ++a) J(keep[a]) = js(a) / scale(a);
     J(h) = -1.0;
