@@ -79,9 +79,9 @@ void both_beat_none_on_the_drive(const study::StudyResult* result_) {
       << "the van is at rest for its first minute: no track angle then";
 }
 
-// One shortened study (about 4 s) for all the checks, with an off-line IMU
-// calibration that holds over the drive's specific forces (the simulator's
-// coefficients; navtool cal's tilt-table fit does not, below).
+// One shortened study (about 4 s) for all the checks, with the default
+// off-line IMU calibration: navtool cal's fit of the recorded card's tilt and
+// turn tables (its weak direction held, so that it holds off 1 g on the drive).
 TEST(Study, ReproducesThePapersOrdering) {
   const TempDir dir;
   study::StudyOptions o;
@@ -90,7 +90,6 @@ TEST(Study, ReproducesThePapersOrdering) {
   o.drive_s = 150.0;   // the rest, moving off, the first left circle
   o.output_rate_hz = 5.0;
   o.plots = false;
-  o.true_imu_calibration = true;
   const study::StudyResult r = study::run_study(o);
   finds_the_static_attitudes(&r);
   both_beat_none_in_every_static_attitude(&r);
