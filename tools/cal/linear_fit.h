@@ -24,7 +24,7 @@
 // whose share of the direction is at least kWeakShare of the largest is fixed
 // at zero, and the test repeated. The held column is not known to be zero, so
 // the covariance carries it (a consider parameter, Bierman, "Factorization
-// Methods for Discrete Sequential Estimation", VII.3) with a prior standard
+// Methods for Discrete Sequential Estimation", 1977) with a prior standard
 // deviation equal to the largest fitted coefficient of the same degree
 // outside the direction (those in it took up its share): the bias it leaves
 // in the fitted ones and its own variance.
