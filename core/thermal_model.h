@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <array>
 
+#include "core/plausibility.h"
 #include "core/samples.h"
 
 namespace navd {
@@ -48,9 +49,10 @@ struct ThermalModel {
 
 /// Removes the thermal bias from a sample by its own temperature readings:
 /// the compensation used when the filter does not carry temperature states.
-/// Samples without temperatures are left as they are.
+/// Samples without temperatures, or with a reading that cannot be one
+/// (core/plausibility.h: the filter counts it), are left as they are.
 inline void compensate_thermal(ImuSample& s, const ThermalModel& m, double dt_s) {
-  if (!s.has_temperature || m.order == 0) return;
+  if (!s.has_temperature || m.order == 0 || !plausible_temperature(s.temp_a_C)) return;
   s.f_b_mps2 -= (s.increments ? dt_s : 1.0) * m.bias(s.temp_a_C);
 }
 

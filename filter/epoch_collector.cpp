@@ -71,9 +71,13 @@ const Eigen::Vector3d& EpochCollector::reference_field_e(const Eigen::Vector3d& 
 int EpochCollector::collect_gps(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates) {
   gps_in_epoch_ = false;
   while (!ctx.delay.gps.empty() && ctx.delay.gps.front().t_ns <= s.t_ns + half_period_ns_) {
-    if (ctx.delay.gps.front().t_ns < s.t_ns - half_period_ns_) {
+    // Late: it was due at an epoch already processed. A fix between two
+    // samples further apart than a period (a missing sample, a halved
+    // rate) is this epoch's, carried over its dt.
+    if (ctx.delay.gps.front().t_ns < ctx.previous_t_ns + half_period_ns_) {
       ++ctx.counters.gps_late;
     } else {
+      if (gps_in_epoch_) ++ctx.counters.gps_late;  // superseded by a newer fix in the same epoch
       epoch_gps_ = ctx.delay.gps.front();
       gps_in_epoch_ = true;
     }

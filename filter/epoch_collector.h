@@ -36,6 +36,7 @@ class EpochCollector {
     StaticDetector& statics;       // told the GPS speed
     earth::GravityCache& gravity;  // the delayed track's
     NavCounters& counters;         // late GPS, magnetometer gates
+    std::int64_t previous_t_ns;    // the epoch before this one: a fix at or before it is late
   };
 
   /// The models due at delayed IMU sample s, written to models and gates

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/plausibility.h"
 #include "filter/config_check.h"
 #include "filter/earth.h"
 #include "filter/rotation.h"
@@ -100,11 +101,28 @@ void Navigator::apply_initial_sensor_errors() {
 
 void Navigator::push_imu(const ImuSample& s) {
   ++counters_.imu_samples;
-  if (!s.w_ib_b_radps.allFinite() || !s.f_b_mps2.allFinite() ||
-      (out_.has_newest() && s.t_ns <= out_.newest().t_ns)) {
+  if (!plausible_imu(s, 1.0 / cfg_.imu.rate_hz)) {
+    // The sample is bridged as a gap would be; the solution says degraded.
+    ++counters_.imu_rejected;
+    last_fault_ns_ = s.t_ns;
+    return;
+  }
+  if (out_.has_newest() && s.t_ns <= out_.newest().t_ns) {
     ++counters_.imu_rejected;
     return;
   }
+  if (s.has_temperature && !plausible_temperature(s.temp_a_C)) {
+    // The rates and forces are whole: use them, without the temperature.
+    ++counters_.imu_temp_invalid;
+    ImuSample t = s;
+    t.has_temperature = false;
+    accept_imu(t);
+    return;
+  }
+  accept_imu(s);
+}
+
+void Navigator::accept_imu(const ImuSample& s) {
   if (s.flags.saturated) {
     ++counters_.imu_saturated;
     return;
@@ -136,21 +154,24 @@ void Navigator::push_gps(const GpsSample& g) {
   const bool finite = std::isfinite(g.lat_rad) && std::isfinite(g.lon_rad) && std::isfinite(g.h_m) &&
                       g.sigma_r_n_m.allFinite() && (g.sigma_r_n_m.array() > 0.0).all() &&
                       (!g.has_velocity || (g.v_n_mps.allFinite() && g.sigma_v_mps > 0.0));
-  if (!finite || g.fix == GpsFix::None) {
+  if (!finite || !plausible_gps(g) || g.fix == GpsFix::None) {
     ++counters_.gps_invalid;
     return;
   }
   if (g.flags.stale) ++counters_.gps_stale;
-  if (aligned_ && g.t_ns < x_.nav.t_ns - half_period_ns_) {
+  // A fix not after the previous one (a duplicate, or out of order) would
+  // meet it in one epoch, where only one of them is fused: the first stays.
+  if ((aligned_ && g.t_ns < x_.nav.t_ns - half_period_ns_) || g.t_ns <= last_gps_in_ns_) {
     ++counters_.gps_late;
     return;
   }
+  last_gps_in_ns_ = g.t_ns;
   if (!delay_.gps.push(g)) ++counters_.gps_dropped;
 }
 
 void Navigator::push_mag(const MagSample& m) {
   ++counters_.mag_received;
-  if (!m.B_m_nT.allFinite()) {
+  if (!plausible_mag(m)) {
     ++counters_.mag_invalid;
     return;
   }
@@ -159,10 +180,11 @@ void Navigator::push_mag(const MagSample& m) {
     return;
   }
   if (m.flags.stale) ++counters_.mag_stale;
-  if (aligned_ && m.t_ns < x_.nav.t_ns - half_period_ns_) {
+  if ((aligned_ && m.t_ns < x_.nav.t_ns - half_period_ns_) || m.t_ns <= last_mag_in_ns_) {
     ++counters_.mag_late;
     return;
   }
+  last_mag_in_ns_ = m.t_ns;
   if (!delay_.mag.push(m)) ++counters_.mag_dropped;
 }
 
@@ -191,10 +213,11 @@ void Navigator::process_delayed(const ImuSample& s) {
     }
     return;
   }
+  const std::int64_t previous_t_ns = prev_.t_ns;
   predict(s);
   prev_ = s;
   add_static(s);
-  fuse_epoch(s);
+  fuse_epoch(s, previous_t_ns);
 }
 
 void Navigator::add_static(const ImuSample& s) {
@@ -232,10 +255,11 @@ bool Navigator::healthy() const {
          P_.allFinite() && (P_.diagonal().array() > 0.0).all();
 }
 
-void Navigator::fuse_epoch(const ImuSample& s) {
+void Navigator::fuse_epoch(const ImuSample& s, std::int64_t previous_t_ns) {
   const MeasurementModel* models[kMaxModelsPerEpoch];
   double gates[kMaxModelsPerEpoch];
-  const int k = collector_.collect(s, {x_, P_, delay_, static_, gravity_, counters_}, models, gates);
+  const int k =
+      collector_.collect(s, {x_, P_, delay_, static_, gravity_, counters_, previous_t_ns}, models, gates);
   if (k == 0) return;
 
   const FilterState x_before = x_;

@@ -55,12 +55,18 @@ class Navigator {
   Navigator(const Navigator&) = delete;
   Navigator& operator=(const Navigator&) = delete;
 
-  /// Raw IMU sample; samples must come in time order. Without temperature
-  /// states the sample must already be thermally compensated.
+  /// Raw IMU sample; samples must come in time order (one not after the
+  /// previous is rejected). A non-finite or implausible rate or force
+  /// (core/plausibility.h) is rejected and degrades the status for 5 s; an
+  /// implausible temperature is left out and the sample used. Without
+  /// temperature states the sample must already be thermally compensated.
   void push_imu(const ImuSample& s);
-  /// GPS solution; fused when the delayed horizon reaches its t_ns.
+  /// GPS solution; fused when the delayed horizon reaches its t_ns. One not
+  /// after the previous fix taken (duplicate, out of order) is counted late.
   void push_gps(const GpsSample& g);
-  /// Raw magnetometer reading in magnetometer axes.
+  /// Raw magnetometer reading in magnetometer axes; one not after the
+  /// previous reading taken is counted late, a non-finite or implausible
+  /// field invalid.
   void push_mag(const MagSample& m);
 
   bool aligned() const { return aligned_; }
@@ -92,11 +98,12 @@ class Navigator {
   void set_observer(LinearizationObserver* obs) { observer_ = obs; }
 
  private:
+  void accept_imu(const ImuSample& s);  // a plausible sample, after the previous one
   void process_delayed(const ImuSample& s);
   void predict(const ImuSample& s);
   void linearize_next(const ImuSample& s);
   void add_static(const ImuSample& s);
-  void fuse_epoch(const ImuSample& s);
+  void fuse_epoch(const ImuSample& s, std::int64_t previous_t_ns);
   void reset_to_gps(const GpsSample& g);
   void inflate_pos_vel(double factor);
   void record(std::int64_t t_ns, const UpdateStats& st);
@@ -138,6 +145,7 @@ class Navigator {
 
   std::int64_t last_gps_ok_ns_ = INT64_MIN, last_fault_ns_ = INT64_MIN;
   std::int64_t last_reset_ns_ = INT64_MIN;
+  std::int64_t last_gps_in_ns_ = INT64_MIN, last_mag_in_ns_ = INT64_MIN;  // newest taken by push_*
   NavCounters counters_;
   LinearizationObserver* observer_ = nullptr;
 };

@@ -49,13 +49,14 @@ struct Solution {
 struct NavCounters {
   std::int64_t imu_samples = 0;
   std::int64_t imu_gaps = 0;        // interval over 1.5 nominal periods
-  std::int64_t imu_rejected = 0;    // not after the previous sample, or non-finite
+  std::int64_t imu_rejected = 0;    // not after the previous sample, or non-finite or implausible
+  std::int64_t imu_temp_invalid = 0;  // temperature non-finite or implausible: left out, sample used
   std::int64_t imu_saturated = 0;   // flagged saturated: not used, bridged like a gap
   std::int64_t imu_stale = 0;       // flagged stale: data lost before it
   std::int64_t imu_coasted = 0;     // intervals over imu.max_gap_s, coasted over
   std::int64_t imu_overflow = 0;    // processed early: the delay line was full
   std::int64_t gps_received = 0;
-  std::int64_t gps_invalid = 0;     // non-finite values or no fix
+  std::int64_t gps_invalid = 0;     // non-finite or implausible values, or no fix
   std::int64_t gps_late = 0;        // arrived after the delayed horizon passed it
   std::int64_t gps_dropped = 0;     // queue overflow
   std::int64_t gps_resets = 0;      // reset to GPS after staying rejected
@@ -64,7 +65,7 @@ struct NavCounters {
   double gps_velocity_sigma_scale = 1.0;  // the same for its velocity sigmas
   std::int64_t gps_stale = 0;       // flagged stale (fused: the fix itself is whole)
   std::int64_t mag_received = 0;
-  std::int64_t mag_invalid = 0;
+  std::int64_t mag_invalid = 0;     // non-finite or implausible field
   std::int64_t mag_late = 0;
   std::int64_t mag_dropped = 0;
   std::int64_t mag_saturated = 0;   // flagged saturated: not fused

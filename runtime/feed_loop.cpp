@@ -61,6 +61,7 @@ std::string run_summary(const FeedResult& r) {
   else o << " (never aligned: no GPS fix, or no static/moving period to align in)";
   o << "\nimu: " << c.imu_samples << " samples, " << c.imu_rejected << " rejected, " << c.imu_gaps << " gaps";
   if (c.imu_coasted) o << " (" << c.imu_coasted << " coasted over)";
+  if (c.imu_temp_invalid) o << ", " << c.imu_temp_invalid << " with an invalid temperature (left out)";
   if (c.imu_saturated) o << ", " << c.imu_saturated << " saturated (left out)";
   if (c.imu_stale) o << ", " << c.imu_stale << " after lost data";
   if (c.imu_overflow) o << ", " << c.imu_overflow << " processed early (delay line full)";

@@ -38,7 +38,8 @@ void write_per_type(JsonWriter& w, const char* key, const std::int64_t (&n)[kMea
 void write_filter(JsonWriter& w, const NavCounters& c) {
   w.begin_object("filter");
   w.integer("imu_samples", c.imu_samples).integer("imu_gaps", c.imu_gaps);
-  w.integer("imu_rejected", c.imu_rejected).integer("gps_received", c.gps_received);
+  w.integer("imu_rejected", c.imu_rejected).integer("imu_temp_invalid", c.imu_temp_invalid);
+  w.integer("gps_received", c.gps_received);
   w.integer("gps_invalid", c.gps_invalid).integer("gps_late", c.gps_late);
   w.integer("gps_dropped", c.gps_dropped).integer("gps_resets", c.gps_resets);
   w.integer("mag_received", c.mag_received).integer("mag_invalid", c.mag_invalid);
