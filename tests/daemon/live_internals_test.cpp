@@ -21,9 +21,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <regex>
 #include <string>
 #include <thread>
@@ -310,6 +314,137 @@ TEST(NavdRecorder, FilesRotateAtTheirSizeAndEachOneReadsBackWhole) {
     EXPECT_EQ(r.stats().bad_regions, 0u) << f;
     EXPECT_FALSE(r.tail().torn) << f;
   }
+}
+
+// kill -9 in the middle of recording (issue 14, section 4), at random
+// moments: every record that reached the file before the kill reads back
+// verified, in one piece: the header, the records and at most a torn tail
+// make up the file, with no damaged region. NAVD_KILL_RUNS sets the number of
+// kills (default 6; scripts/kill9 runs 100), NAVD_KILL_SEED the moments'
+// seed (default 14).
+int env_int(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::atoi(v) : fallback;
+}
+
+TEST(NavdRecorder, KillNineAtRandomMomentsLosesNoRecordThatReachedTheFile) {
+  ReplayRig rig;
+  rig.cfg.daemon.recording.enabled = true;
+  rig.cfg.daemon.recording.flush_interval_s = 0.2;
+  rig.cfg.daemon.recording.min_free_bytes = 0;
+  const int runs = env_int("NAVD_KILL_RUNS", 6);
+  const int seed = env_int("NAVD_KILL_SEED", 14);
+  std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
+  std::uniform_real_distribution<double> moment_s(0.05, 2.5);
+  int with_records = 0, torn = 0;
+  std::uint64_t records = 0;
+  for (int k = 0; k < runs; ++k) {
+    const std::string dir = rig.dir.file("kill" + std::to_string(k));
+    std::filesystem::create_directory(dir);
+    rig.cfg.daemon.recording.directory = dir;
+    const double after_s = moment_s(rng);
+    rig.start_navd();
+    std::this_thread::sleep_for(std::chrono::duration<double>(after_s));
+    ASSERT_TRUE(running(rig.navd())) << "run " << k << ": navd ended before the kill\n" << read_file(rig.log());
+    ASSERT_EQ(kill(rig.navd(), SIGKILL), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(rig.navd(), &status, 0), rig.navd());
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    const std::string file = recorded_file(dir);
+    if (file.empty()) continue;  // killed before the recorder opened its file
+    const std::uint64_t size = std::filesystem::file_size(file);
+    if (size == 0) continue;  // before the header's one write
+    SCOPED_TRACE("run " + std::to_string(k) + ", killed " + std::to_string(after_s) + " s after the start: " + file);
+    drv::navlog::NavlogReader r = drv::navlog::NavlogReader::open(file);
+    drv::RawRecord rec;
+    while (r.next(rec)) {
+    }
+    EXPECT_EQ(r.stats().bad_regions, 0u);
+    EXPECT_EQ(r.stats().bytes_skipped, 0u);
+    EXPECT_GT(size, r.header_bytes()) << "no records after the header at the kill: fine only right after the start";
+    torn += r.tail().torn;
+    records += r.stats().records;
+    with_records += r.stats().records > 0;
+  }
+  std::printf("[ kill -9 ] %d kills (seed %d): %d files with records, %llu records read back, %d torn tails\n", runs,
+              seed, with_records, static_cast<unsigned long long>(records), torn);
+  EXPECT_GE(with_records, runs / 2) << "most kills come after records were written";
+}
+
+// navd's sockets of the network (issue 14, section 5): UDP sockets that only
+// send, and no listening TCP socket. Datagrams sent to each of navd's UDP
+// ports stay unread in its receive queue (navd has no receive path), and
+// STATUS goes on at its rate.
+struct ProcSocket {
+  std::string local;     // hex address:port
+  int state = 0;         // 0x07 UDP unconnected, 0x0A TCP listen
+  std::uint64_t rx_queue = 0;
+};
+
+std::map<std::string, ProcSocket> proc_sockets(const std::string& table) {
+  std::map<std::string, ProcSocket> out;  // by inode
+  std::istringstream in(read_file("/proc/net/" + table));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string sl, local, remote, st, queues, tr, retr, uid, timeout, inode;
+    f >> sl >> local >> remote >> st >> queues >> tr >> retr >> uid >> timeout >> inode;
+    ProcSocket p;
+    p.local = local;
+    p.state = std::stoi(st, nullptr, 16);
+    p.rx_queue = std::stoull(queues.substr(queues.find(':') + 1), nullptr, 16);
+    out[inode] = p;
+  }
+  return out;
+}
+
+std::vector<std::string> socket_inodes(pid_t pid) {
+  std::vector<std::string> v;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd")) {
+    std::error_code ec;
+    const std::string target = std::filesystem::read_symlink(e.path(), ec).string();
+    if (target.rfind("socket:[", 0) == 0) v.push_back(target.substr(8, target.size() - 9));
+  }
+  return v;
+}
+
+TEST(NavdNetwork, UdpSocketsOnlySendAndNothingListens) {
+  ReplayRig rig;
+  rig.start_navd();
+  ASSERT_FALSE(rig.next_status().is_null()) << read_file(rig.log());  // the socket has sent
+  const std::vector<std::string> inodes = socket_inodes(rig.navd());
+  std::vector<int> udp_ports;
+  for (const char* table : {"udp", "udp6", "tcp", "tcp6"}) {
+    const auto sockets = proc_sockets(table);
+    for (const std::string& i : inodes) {
+      const auto it = sockets.find(i);
+      if (it == sockets.end()) continue;
+      if (std::string(table).rfind("tcp", 0) == 0) {
+        EXPECT_NE(it->second.state, 0x0A) << "navd listens on TCP " << it->second.local;
+      } else {
+        EXPECT_EQ(it->second.state, 0x07) << "UDP socket " << it->second.local;
+        udp_ports.push_back(std::stoi(it->second.local.substr(it->second.local.find(':') + 1), nullptr, 16));
+      }
+    }
+  }
+  ASSERT_FALSE(udp_ports.empty()) << "navd's UDP output socket (bound at its first send)";
+  // Commands a remote control might try, and garbage, to every UDP port of navd.
+  const LoopbackReceiver sender;
+  for (int port : udp_ports)
+    for (const char* d : {"?WATCH={\"enable\":true}", "STOP", "RESET", "\x01\xff\x13\x37"})
+      for (int k = 0; k < 10; ++k) sender.send_to(port, d);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto after = proc_sockets("udp");
+  std::uint64_t unread = 0;
+  for (const std::string& i : inodes)
+    if (after.count(i)) unread += after.at(i).rx_queue;
+  EXPECT_GT(unread, 0u) << "the datagrams stay in the receive queue: navd never reads";
+  const json s1 = rig.next_status(), s2 = rig.next_status();
+  ASSERT_FALSE(s1.is_null() || s2.is_null()) << "STATUS goes on at 2 Hz";
+  EXPECT_NEAR(s2["t_mono_s"].get<double>() - s1["t_mono_s"].get<double>(), 0.5, 0.2);
+  EXPECT_TRUE(running(rig.navd()));
+  EXPECT_EQ(stop(rig.navd()), 0) << read_file(rig.log());
 }
 
 TEST(NavdRecorder, FreeSpaceGuardStopsRecordingAndNavigationGoesOn) {

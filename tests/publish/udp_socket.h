@@ -8,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <string>
 
 namespace navd::test {
@@ -30,6 +31,15 @@ class LoopbackReceiver {
 
   int port() const { return port_; }
   std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+
+  /// Sends d from this socket to 127.0.0.1:port (a peer's port on loopback).
+  void send_to(int port, const std::string& d) const {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    sendto(fd_, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  }
 
   /// The next datagram, or "" after timeout_ms without one.
   std::string receive(int timeout_ms = 1000) {
