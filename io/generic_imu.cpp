@@ -159,7 +159,7 @@ GenericImuResult read_generic_imu(const std::string& path, const GenericImuMap& 
     names[m.gyro[k]] = std::string(m.increments ? "dth" : "g") + char('x' + k);
   }
   RowParser row(r.report, file, names);
-  r.data.reserve(file.lines_left());
+  r.data.reserve(file.rows_left(names.size()));
   std::vector<double> ticks;
   std::vector<std::uint64_t> ends;
   std::vector<std::string_view> fields;

@@ -146,7 +146,7 @@ ReadResult<std::vector<GpsSample>> read_rtklib_pos(const std::string& path) {
   std::vector<std::string_view> f;
   std::string_view line;
   std::int64_t last_t = INT64_MIN;
-  out.data.reserve(file.lines_left());
+  out.data.reserve(file.rows_left(names.size()));
   while (file.next(line)) {
     if (line.front() == '%') {
       if (is_column_header(line)) {

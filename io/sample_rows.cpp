@@ -94,8 +94,8 @@ bool parse_row(RowParser& row, const MagLayout& l, MagSample& s) {
 void read_table_rows(TextFile& file, Splitter split, std::vector<std::string> names,
                      std::size_t time_field, const std::vector<std::size_t>& source,
                      ReadResult<NavTable>& out) {
+  out.data.reserve(file.rows_left(names.size()));
   RowParser row(out.report, file, std::move(names));
-  out.data.reserve(file.lines_left());
   std::vector<std::string_view> fields;
   std::vector<double> values(source.size());
   std::string_view line;

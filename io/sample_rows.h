@@ -50,8 +50,8 @@ template <class Sample, class Layout>
 ReadResult<std::vector<Sample>> read_rows(TextFile& file, Splitter split,
                                           std::vector<std::string> names, const Layout& layout) {
   ReadResult<std::vector<Sample>> out;
+  out.data.reserve(file.rows_left(names.size()));
   RowParser row(out.report, file, std::move(names));
-  out.data.reserve(file.lines_left());
   std::vector<std::string_view> fields;
   std::string_view line;
   while (file.next(line)) {

@@ -35,6 +35,7 @@ TextFile::TextFile(std::string path)
   std::size_t n;
   char last = '\n';
   while ((n = std::fread(buf_.data(), 1, buf_.size(), file_.get())) > 0) {
+    bytes_ += n;
     // memchr skips whole lines at a time; std::count looks at every byte.
     const char* const end = buf_.data() + n;
     for (const char* p = buf_.data(); (p = static_cast<const char*>(std::memchr(p, '\n', end - p)));

@@ -4,6 +4,7 @@
 // (KF-GINS) readers.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdio>
 #include <memory>
@@ -34,8 +35,15 @@ class TextFile {
   /// its newline (what a logger's time-tag file counts, io/rtklib_tag.h).
   std::size_t end_offset() const { return end_offset_; }
 
-  /// Upper bound of the lines left (for reserving storage).
+  /// Upper bound of the lines left.
   std::size_t lines_left() const { return line_count_ - line_no_; }
+  /// Upper bound of the rows of `fields` fields left, for reserving storage:
+  /// the lines left, and no more than the file's bytes hold (a field takes a
+  /// character and its separator), so that a file of empty or short lines
+  /// reserves no more than a file of rows of its size would.
+  std::size_t rows_left(std::size_t fields) const {
+    return std::min(lines_left(), bytes_ / (2 * std::max<std::size_t>(fields, 1)));
+  }
 
  private:
   bool fill();
@@ -47,6 +55,7 @@ class TextFile {
   bool eof_ = false;
   std::size_t line_no_ = 0;
   std::size_t line_count_ = 0;
+  std::size_t bytes_ = 0;  // in the file, from the first pass
   std::size_t end_offset_ = 0;
 };
 

@@ -12,6 +12,8 @@
 #include "config/config_loader.h"
 #include "drivers/imu/calibration_file.h"
 #include "drivers/navlog/navlog_reader.h"
+#include "io/imu_csv.h"
+#include "io/read_report.h"
 #include "tests/support/memory_limit.h"
 #include "tests/support/temp_file.h"
 
@@ -125,6 +127,16 @@ TEST_F(HostileFiles, NavlogHeaderClaimingMoreThanTheFileIsTruncated) {
   const std::string path = navlog_claiming(16 * kMiB);
   EXPECT_EQ(refuses<drv::navlog::NavlogError>(path, ": truncated header: the file ends after ", 16 * kMiB,
                                               open_navlog), 0);
+}
+
+// 16 MiB of newlines after an imu.csv header: the reader reserved one
+// sample per line (16 Mi samples, about 2 GiB); it now reserves what rows
+// of the file's size could hold, and the file is refused as holding no data
+// rows within a 256 MiB cap.
+TEST_F(HostileFiles, CsvOfEmptyLinesReservesNoMoreThanItsSizeHolds) {
+  const std::string path = write_text("newlines.csv", "t_s,gyro_x_radps,gyro_y_radps,gyro_z_radps,accel_x_mps2,accel_y_mps2,accel_z_mps2\n" + std::string(16 * kMiB, '\n'));
+  EXPECT_EQ(refuses<io::FormatError>(path, "no data rows", 256 * kMiB,
+                                     [](const std::string& p) { io::read_imu_csv(p); }), 0);
 }
 
 }  // namespace
