@@ -74,6 +74,7 @@ TEST(MonView, NarrowTerminalLinesAreCutAndCounterListsWrapped) {
   for (const char* t : {"gps_pos 120", "gps_vel 0", "temperature 0", "zupt 0"})
     EXPECT_THAT(s, HasSubstr(t));
   EXPECT_THAT(s, HasSubstr("numerical 0"));
+  EXPECT_THAT(s, HasSubstr("imu temp invalid 0"));
 }
 
 TEST(MonView, UnknownValuesShowAsDashes) {

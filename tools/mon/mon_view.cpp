@@ -106,6 +106,7 @@ void status_lines(Lines& L, const json& s) {
   L.add_wrapped("Fused    ", per_type(f, "fused"));
   L.add_wrapped("Rejected ", per_type(f, "rejected"));
   L.add_wrapped("Faults   ", {"imu gaps " + field(f, "imu_gaps") + " rejected " + field(f, "imu_rejected"),
+                              "imu temp invalid " + field(f, "imu_temp_invalid"),
                               "gps invalid " + field(f, "gps_invalid") + " late " + field(f, "gps_late") +
                                   " dropped " + field(f, "gps_dropped") + " resets " + field(f, "gps_resets"),
                               "mag late " + field(f, "mag_late") + " dropped " + field(f, "mag_dropped"),
