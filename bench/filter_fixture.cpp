@@ -25,6 +25,7 @@ double initial_sigma(const FilterConfig& c, Block b) {
     case Block::MagBias: return c.mag.bias_sigma_nT;
     case Block::LeverArm: return c.gps.lever_arm_sigma_m;
     case Block::GpsTimeOffset: return c.gps.time_offset_sigma_s;
+    case Block::Mount: return c.imu.mount_sigma_rad;
     case Block::Count: break;
   }
   return 0.0;

@@ -43,6 +43,7 @@ void visit_schema(V& v, Config& c) {
   v.flag("mag_bias", s.mag_bias, "residual magnetometer bias, body axes (3)");
   v.flag("lever_arm", s.lever_arm, "GPS antenna lever arm (3)");
   v.flag("gps_time_offset", s.gps_time_offset, "GPS time-of-validity offset (1)");
+  v.flag("mount", s.mount, "IMU mounting pitch and yaw about body_to_vehicle_rpy_deg, for the NHC (2)");
 
   auto& imu = c.filter.imu;
   v.section("imu", "inertial sensor");
@@ -52,6 +53,8 @@ void visit_schema(V& v, Config& c) {
   v.choice("sample_timing", imu.sample_timing, kSampleTiming,
            "instant, mean_before or mean_after: a sample's value at its stamp or the mean over the interval before/after it");
   v.rotation("body_to_vehicle_rpy_deg", imu.C_b_v, "IMU body axes to vehicle axes");
+  v.number("body_to_vehicle_sigma_deg", imu.mount_sigma_rad, kDeg, Range::NonNegative,
+           "initial sigma of the mount state's pitch and yaw");
   v.number("gyro_arw_deg_per_sqrt_h", imu.gyro_arw_rad_per_sqrts, kDegPerSqrtH,
            Range::NonNegative, "angle random walk");
   v.number("accel_vrw_mps_per_sqrt_h", imu.accel_vrw_mps_per_sqrts, kPerSqrtH, Range::NonNegative,
@@ -96,6 +99,8 @@ void visit_schema(V& v, Config& c) {
   v.vec3("lever_arm_b_m", gps.lever_arm_b_m, "antenna position in body axes from the IMU centre");
   v.number("lever_arm_sigma_m", gps.lever_arm_sigma_m, kSI, Range::NonNegative,
            "initial sigma of the lever-arm state");
+  v.number("lever_arm_turn_deg", gps.lever_arm_turn_rad, kDeg, Range::NonNegative,
+           "the lever-arm state is held (a consider state) until the vehicle has turned this far");
   v.number("time_offset_s", gps.time_offset_s, kSI, Range::Any,
            "a fix stamped t is valid at IMU time t + this: the time-offset state's start, or a fixed correction");
   v.number("time_offset_sigma_s", gps.time_offset_sigma_s, kSI, Range::NonNegative,

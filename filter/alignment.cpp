@@ -63,6 +63,9 @@ void Aligner::add_gps(const GpsSample& g) {
   // track velocity stands.
   const GpsSample prev = gps_;
   gps_ = g;
+  if (g.has_velocity && have_gps_ && prev.has_velocity && g.t_ns > prev.t_ns &&
+      g.t_ns - prev.t_ns <= kFreshFix_ns)
+    a_n_mps2_ = (g.v_n_mps - prev.v_n_mps) / ns_to_s(g.t_ns - prev.t_ns);
   have_gps_ = true;
   if (g.has_velocity) {
     derived_ = false;
@@ -111,6 +114,29 @@ void prior_covariance(const FilterConfig& cfg, const StateLayout& L, const Eigen
   var(Block::MagBias, cfg.mag.bias_sigma_nT);
   var(Block::LeverArm, cfg.gps.lever_arm_sigma_m);
   var(Block::GpsTimeOffset, cfg.gps.time_offset_sigma_s);
+  var(Block::Mount, imu.mount_sigma_rad);
+}
+
+void Aligner::correlate_with_time_offset(const Eigen::Vector3d& v_e, const Eigen::Vector3d& a_e,
+                                         StateMatrix& P) const {
+  // An offset error e moves the carried fix by -v e and its velocity by
+  // -a e: the covariance of that map of the offset's prior, which lets the
+  // first fixes correct the offset instead of the velocity (a 0.2 s offset
+  // while accelerating at 2 m/s^2 is 0.4 m/s, four times the alignment's
+  // velocity sigma).
+  const int ip = L_.at(Block::Pos), iv = L_.at(Block::Vel), it = L_.at(Block::GpsTimeOffset);
+  const double s2 = P(it, it);
+  Eigen::Matrix<double, 6, 1> J;
+  J << -v_e, -a_e;
+  const Eigen::Matrix<double, 6, 6> add = J * J.transpose() * s2;
+  P.block<3, 3>(ip, ip) += add.topLeftCorner<3, 3>();
+  P.block<3, 3>(iv, iv) += add.bottomRightCorner<3, 3>();
+  P.block<3, 3>(ip, iv) += add.topRightCorner<3, 3>();
+  P.block<3, 3>(iv, ip) += add.bottomLeftCorner<3, 3>();
+  P.block<3, 1>(ip, it) = J.head<3>() * s2;
+  P.block<3, 1>(iv, it) = J.tail<3>() * s2;
+  P.block<1, 3>(it, ip) = J.head<3>().transpose() * s2;
+  P.block<1, 3>(it, iv) = J.tail<3>().transpose() * s2;
 }
 
 bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
@@ -172,12 +198,15 @@ bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {
   x.nav.q_b_e = Eigen::Quaterniond(C_b_e).normalized();
   x.lever_arm_b_m = cfg_.gps.lever_arm_b_m;
   x.gps_time_offset_s = cfg_.gps.time_offset_s;
-  // The fix is up to a second old; carry it forward along the GPS velocity.
-  const double age = ns_to_s(t_ns - gps_.t_ns);
+  // The fix, valid at IMU time t_fix + time_offset_s, is up to a second old;
+  // carry it forward along the GPS velocity.
+  const double age = ns_to_s(t_ns - gps_.t_ns) - x.gps_time_offset_s;
   x.nav.r_e_m = earth::geodetic_to_ecef(g) + C_n_e * v_n * age - C_b_e * x.lever_arm_b_m;
-  x.nav.v_e_mps = C_n_e * v_n;
+  const Eigen::Vector3d a_n = v_n.isZero() ? Eigen::Vector3d::Zero() : a_n_mps2_;
+  x.nav.v_e_mps = C_n_e * (v_n + a_n * age);
   if (have_temp_) x.temp_a_C = temp_C_;
   prior_covariance(cfg_, L_, C_n_e, rp_sigma, P);
+  if (L_.has(Block::GpsTimeOffset)) correlate_with_time_offset(C_n_e * v_n, C_n_e * a_n, P);
   return true;
 }
 

@@ -42,6 +42,8 @@ class Aligner {
   bool align(std::int64_t t_ns, FilterState& x, StateMatrix& P);
 
  private:
+  void correlate_with_time_offset(const Eigen::Vector3d& v_e, const Eigen::Vector3d& a_e, StateMatrix& P) const;
+
   FilterConfig cfg_;
   StateLayout L_;
   const MagneticReference* mag_ref_;
@@ -57,6 +59,9 @@ class Aligner {
   std::int64_t static_since_ns_ = -1, last_t_ns_ = 0;
   bool have_gps_ = false;
   GpsSample gps_;
+  // The track's acceleration (m/s^2, NED) from the last two fixes with
+  // velocity: the velocity's error for an error of the time offset.
+  Eigen::Vector3d a_n_mps2_ = Eigen::Vector3d::Zero();
   bool have_temp_ = false;
   Eigen::Vector3d temp_C_ = Eigen::Vector3d::Zero();
 };

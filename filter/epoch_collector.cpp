@@ -1,5 +1,7 @@
 #include "filter/epoch_collector.h"
 
+#include <cmath>
+
 #include "filter/chi_square.h"
 #include "filter/earth.h"
 #include "filter/gps_consistency.h"
@@ -11,6 +13,18 @@ namespace {
 // The field changes by a few nT per km: re-evaluating the model every 100 m
 // keeps it well inside the measurement noise at a fraction of the cost.
 constexpr double kFieldCacheRadius_m = 100.0;
+
+// The GPS velocity's lever-arm term C (w x l) and its acceleration a_e take
+// the IMU's motion over this window, centred on the epoch, not one sample:
+// a sample's rate carries the engine's vibration (about 1 deg/s RMS per
+// sample on a car at 100 Hz, above the body's roll and pitch rates), and a
+// regressor that noisy makes the lever-arm state's least squares shrink it
+// towards zero with a collapsing sigma (errors in variables: seen on the
+// rough car, its vertical lever arm of -0.9 m estimated at -0.1 m with 1 cm
+// sigma). 0.1 s nulls vibration at multiples of 10 Hz and keeps the
+// vehicle's own motion, which is slower; a receiver's velocity is itself
+// smoothed over its tracking loops' time constant.
+constexpr double kMotionWindow_s = 0.1;
 
 // The NIS above which a GPS fix of this dimension is down-weighted; 0: never.
 double huber_nis(const GpsConfig& c, int dim) {
@@ -44,9 +58,32 @@ EpochCollector::EpochCollector(const FilterConfig& cfg, const StateLayout& L, co
       gate_zupt_(chi_square_quantile(cfg.constraints.zupt_gate_probability, 3)),
       huber_gps_pos_(huber_nis(cfg.gps, 3)),
       huber_gps_vel_(huber_nis(cfg.gps, 3)),
-      huber_gps_vel_h_(huber_nis(cfg.gps, 2)) {}
+      huber_gps_vel_h_(huber_nis(cfg.gps, 2)),
+      past_(static_cast<std::size_t>(std::ceil(0.5 * kMotionWindow_s * cfg.imu.rate_hz)) + 1) {}
+
+ImuSample EpochCollector::centred_mean(const ImuSample& s, const DelayLine& delay) const {
+  const double period_s = 1.0 / cfg_.imu.rate_hz;
+  const std::int64_t half_ns = s_to_ns(0.5 * kMotionWindow_s);
+  ImuSample m = as_rate(s, period_s);
+  m.w_ib_b_radps.setZero();
+  m.f_b_mps2.setZero();
+  int n = 0;
+  const auto add = [&](const ImuSample& r) {
+    m.w_ib_b_radps += r.w_ib_b_radps;
+    m.f_b_mps2 += r.f_b_mps2;
+    ++n;
+  };
+  for (std::size_t i = 0; i < past_.size(); ++i)
+    if (past_[i].t_ns >= s.t_ns - half_ns) add(past_[i]);
+  for (std::size_t i = 0; i < delay.imu.size() && delay.imu[i].t_ns <= s.t_ns + half_ns; ++i)
+    add(as_rate(delay.imu[i], period_s));
+  m.w_ib_b_radps /= n;
+  m.f_b_mps2 /= n;
+  return m;
+}
 
 int EpochCollector::collect(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates) {
+  past_.push(as_rate(s, 1.0 / cfg_.imu.rate_hz));
   int k = collect_gps(s, ctx, models, gates);
   k += collect_mag(s, ctx, models + k, gates + k);
   k += collect_constraints(s, ctx, models + k, gates + k);
@@ -85,7 +122,7 @@ int EpochCollector::collect_gps(const ImuSample& s, const Context& ctx, const Me
   const Eigen::Matrix3d C_n_e = earth::C_n_e(g.lat_rad, g.lon_rad);
   const double dt = ns_to_s(g.t_ns - s.t_ns);
   // The acceleration carries the velocity to the time of validity.
-  const ImuSample rate = as_rate(s, 1.0 / cfg_.imu.rate_hz);
+  const ImuSample rate = centred_mean(s, ctx.delay);
   Eigen::Vector3d w, f;
   imu_.correct(ctx.x, rate, 0.0, w, f);
   const Eigen::Vector3d a_e = ctx.x.nav.q_b_e * f + ctx.gravity.at(ctx.x.nav.r_e_m) -

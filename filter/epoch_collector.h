@@ -55,6 +55,9 @@ class EpochCollector {
   int collect_mag(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates);
   int collect_constraints(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates);
   const Eigen::Vector3d& reference_field_e(const Eigen::Vector3d& r_e_m, Eigen::Vector3d& B_ref_n);
+  /// The raw rates and specific force averaged over kMotionWindow_s centred
+  /// on s (the past ones kept here, the coming ones in the delay line).
+  ImuSample centred_mean(const ImuSample& s, const DelayLine& delay) const;
 
   const FilterConfig& cfg_;
   const StateLayout& L_;
@@ -79,6 +82,7 @@ class EpochCollector {
   Eigen::Vector3d ref_r_e_m_ = Eigen::Vector3d::Constant(1e30), ref_B_e_ = Eigen::Vector3d::Zero(),
                   ref_B_n_ = Eigen::Vector3d::Zero();
   bool gps_in_epoch_ = false;
+  RingBuffer<ImuSample> past_;  // the last samples as rates, s included, for centred_mean
   GpsSample epoch_gps_;
   double gps_variance_scale_ = 1.0;
   double gps_velocity_variance_scale_ = 1.0;

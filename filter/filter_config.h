@@ -33,6 +33,7 @@ struct StateSelection {
   bool mag_bias = false;
   bool lever_arm = false;
   bool gps_time_offset = false;
+  bool mount = false;  // IMU mounting pitch and yaw for the NHC (harmless without it: nothing observes them)
 };
 
 struct ImuConfig {
@@ -42,6 +43,7 @@ struct ImuConfig {
   double max_gap_s = 0.1;
   SampleTiming sample_timing = SampleTiming::Instant;
   Eigen::Matrix3d C_b_v = Eigen::Matrix3d::Identity();  // body (IMU) to vehicle
+  double mount_sigma_rad = 3.0 * M_PI / 180.0;          // initial sigma of the mount states (pitch, yaw)
   double accel_vrw_mps_per_sqrts = 0.05 / 60.0;         // velocity random walk
   double gyro_arw_rad_per_sqrts = 0.1 * M_PI / 180.0 / 60.0;
   BiasProcess bias_process = BiasProcess::RandomWalk;
@@ -68,6 +70,10 @@ struct ImuConfig {
 struct GpsConfig {
   Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();  // antenna in body axes
   double lever_arm_sigma_m = 0.05;
+  // The lever-arm state is a consider state (its sigma enters the
+  // innovations, its value is not updated) until the vehicle has turned this
+  // far since alignment: before, its fixes cannot tell it from the attitude.
+  double lever_arm_turn_rad = M_PI;
   double time_offset_s = 0.0;  // initial value of the time-offset state (else a fixed correction)
   double time_offset_sigma_s = 0.01;
   bool fuse_velocity = true;

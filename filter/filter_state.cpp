@@ -23,6 +23,7 @@ void for_each_additive(State& x, const StateLayout& L, F&& f) {
   visit(Block::MagBias, x.mag_bias_b_nT.data());
   visit(Block::LeverArm, x.lever_arm_b_m.data());
   visit(Block::GpsTimeOffset, &x.gps_time_offset_s);
+  visit(Block::Mount, x.mount_py_rad.data());
 }
 
 }  // namespace
@@ -55,7 +56,7 @@ namespace {
 const StateLayout& full_layout() {
   StateSelection all;
   all.accel_scale = all.accel_nonorth = all.gyro_scale = all.gyro_misalign = true;
-  all.accel_temp = all.mag_bias = all.lever_arm = all.gps_time_offset = true;
+  all.accel_temp = all.mag_bias = all.lever_arm = all.gps_time_offset = all.mount = true;
   static const StateLayout full(all);
   return full;
 }

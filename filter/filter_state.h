@@ -17,6 +17,10 @@ struct FilterState {
   Eigen::Vector3d mag_bias_b_nT = Eigen::Vector3d::Zero();
   Eigen::Vector3d lever_arm_b_m = Eigen::Vector3d::Zero();
   double gps_time_offset_s = 0.0;
+  // The IMU's mounting beyond the config's body_to_vehicle rotation, as the
+  // rotation vector (0, pitch, yaw) a: C_b_v = C_b_v_config Exp(a). Roll
+  // about the vehicle's x axis leaves both NHC components zero: no state.
+  Eigen::Vector2d mount_py_rad = Eigen::Vector2d::Zero();
 };
 
 /// x (+) dx over the active blocks of the layout.

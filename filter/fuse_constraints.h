@@ -3,7 +3,9 @@
 //   ZARU: w_eb_b = w_ib_b - C_b_e^T w_ie_e = 0 when static      (rad/s, body)
 //   NHC:  the lateral and vertical components of C_b_v C_b_e^T v_e are 0
 //         (Shin, "Estimation techniques for low-cost inertial navigation",
-//         UCGE 20219, 2005, sec. 5.3.2)
+//         UCGE 20219, 2005, sec. 5.3.2), C_b_v = C_b_v_config Exp((0, pitch,
+//         yaw)) with the mount states when they are on (KF-GINS's odometer/NHC
+//         installation angles; Shin sec. 5.3.2 for why roll needs none)
 //   temperature: the accelerometer temperature states against their sensors.
 #pragma once
 

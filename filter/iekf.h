@@ -57,11 +57,19 @@ class IteratedUpdate {
   UpdateStats update(FilterState& x, StateMatrix& P, const MeasurementModel* const* models, int count,
                      const double* gate) const;
 
+  /// Block b as a consider state (Schmidt): its uncertainty enters every
+  /// innovation covariance and its correlations are updated, but its value
+  /// and variance are not (the gain's rows are zero; the Joseph form holds
+  /// for any gain). For states the motion does not yet make observable.
+  void set_consider(Block b, bool on);
+
  private:
   int evaluate(const FilterState& x, const MeasurementModel* const* models, int count, const bool* use,
                MeasVector& r, JacobianMatrix& H, MeasMatrix* R) const;
 
   StateLayout L_;
+  std::array<bool, kBlockCount> consider_{};
+  bool any_consider_ = false;
   int max_iterations_;
   double tol_;
 };

@@ -185,6 +185,7 @@ void Navigator::process_delayed(const ImuSample& s) {
     if (aligner_.align(s.t_ns, x_, P_)) {
       apply_initial_sensor_errors();
       aligned_ = true;
+      turned_rad_ = 0.0;
       corrected_ = true;
       prev_ = s;
       last_gps_ok_ns_ = s.t_ns;
@@ -223,6 +224,7 @@ void Navigator::predict(const ImuSample& s) {
   }
   prop_.propagate(P_, next_.step, dt);
   if (navigation_step(x_.nav, next_.inc, gravity_, cfg_.imu.max_gap_s)) ++counters_.imu_coasted;
+  turned_rad_ += std::abs((x_.nav.q_b_e * next_.inc.dphi_b_rad).dot(x_.nav.r_e_m.normalized()));
   x_.nav.t_ns = s.t_ns;
   next_.t_ns = INT64_MIN;
 }
@@ -240,6 +242,7 @@ void Navigator::fuse_epoch(const ImuSample& s) {
 
   const FilterState x_before = x_;
   const StateMatrix P_before = P_;
+  iekf_.set_consider(Block::LeverArm, turned_rad_ < cfg_.gps.lever_arm_turn_rad);
   const UpdateStats st = iekf_.update(x_, P_, models, k, gates);
   ++counters_.updates;
   counters_.iterations += st.iterations;

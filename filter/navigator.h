@@ -118,6 +118,9 @@ class Navigator {
   RingBuffer<UpdateRecord> records_;
 
   bool aligned_ = false;
+  // How far the vehicle has turned about the vertical since alignment (rad):
+  // the lever arm is a consider state until it exceeds gps.lever_arm_turn_rad.
+  double turned_rad_ = 0.0;
   ImuSample prev_;  // last sample processed by the delayed filter
   FilterState x_;
   StateMatrix P_;

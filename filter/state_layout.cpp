@@ -18,6 +18,7 @@ bool selected(const StateSelection& s, Block b) {
     case Block::MagBias: return s.mag_bias;
     case Block::LeverArm: return s.lever_arm;
     case Block::GpsTimeOffset: return s.gps_time_offset;
+    case Block::Mount: return s.mount;
     case Block::Count: break;
   }
   return false;
@@ -39,6 +40,7 @@ const char* const kNames[kBlockCount][6] = {
     {"magbias_x_nT", "magbias_y_nT", "magbias_z_nT"},
     {"lever_x_m", "lever_y_m", "lever_z_m"},
     {"gps_dt_s"},
+    {"mount_pitch_rad", "mount_yaw_rad"},
 };
 
 }  // namespace

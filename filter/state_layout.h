@@ -11,7 +11,7 @@
 
 namespace navd {
 
-constexpr int kMaxStates = 40;
+constexpr int kMaxStates = 42;
 constexpr int kMaxMeasurements = 24;
 
 using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStates, 1>;
@@ -35,6 +35,7 @@ enum class Block : int {
   MagBias,                   // nT, body axes
   LeverArm,                  // m, body axes
   GpsTimeOffset,             // s
+  Mount,                     // rad: pitch and yaw of the vehicle axes about body_to_vehicle_rpy_deg (NHC)
   Count
 };
 
@@ -45,6 +46,7 @@ constexpr int block_size(Block b) {
   switch (b) {
     case Block::GyroMisalign: return 6;
     case Block::GpsTimeOffset: return 1;
+    case Block::Mount: return 2;
     default: return 3;
   }
 }

@@ -16,7 +16,7 @@
 namespace navd::test {
 namespace {
 
-constexpr std::uint64_t kVan120sSolutionFnv1a = 0x47de064132523464;
+constexpr std::uint64_t kVan120sSolutionFnv1a = 0xfef04d577a480a31;
 
 TEST(Determinism, TheVanDrivesSolutionFileHasItsKnownChecksum) {
   const sim::Simulation sim = sim::simulate(sim::load_scenario("van"), 1, 120.0);

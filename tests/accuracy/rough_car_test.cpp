@@ -9,6 +9,7 @@
 
 #include <iostream>
 
+#include "filter/rotation.h"
 #include "tests/accuracy/drive.h"
 #include "tools/sim/scenario.h"
 
@@ -19,14 +20,24 @@ double share(std::int64_t part, std::int64_t fused) {
   return static_cast<double>(part) / static_cast<double>(fused + part);
 }
 
-TEST(RoughCar, UrbanDriveKeepsTheReceiversHonestFixesWithoutAReset) {
+// The rough car through the urban blocks with the navd.toml of its [config].
+sim::Simulation urban_car(std::uint64_t seed) {
   sim::Scenario sc = sim::load_scenario("car-mems");
   sim::use_trajectory(sc, "urban");
-  const sim::Simulation sim = sim::simulate(sc, 1);
+  return sim::simulate(sc, seed);
+}
+
+Drive drive_urban(const sim::Simulation& sim) {
   DriveInputs in;
   in.mag = false;
-  const Drive d = run_drive(sim, sim.config, 70.0, in);
+  Drive d = run_drive(sim, sim.config, 70.0, in);
   std::cout << post::format_table(d.eval) << runtime::run_summary(d.run) << "\n";
+  return d;
+}
+
+TEST(RoughCar, UrbanDriveKeepsTheReceiversHonestFixesWithoutAReset) {
+  const sim::Simulation sim = urban_car(1);
+  const Drive d = drive_urban(sim);
   const NavCounters& c = d.run.counters;
   const int pos = static_cast<int>(MeasType::GpsPos), vel = static_cast<int>(MeasType::GpsVel);
   // The six multipath jumps of this seed (up to 2.3 m for up to 7 s) are
@@ -37,6 +48,56 @@ TEST(RoughCar, UrbanDriveKeepsTheReceiversHonestFixesWithoutAReset) {
   EXPECT_EQ(c.gps_resets, 0);
   EXPECT_GT(c.gps_velocity_sigma_scale, 2.0) << "1 cm/s reported, 3 cm/s true";
   EXPECT_EQ(c.numerical_faults, 0);
+}
+
+// Pitch and yaw (rad) of the vehicle's forward axis in IMU axes: the first
+// row of C_b_v, the direction the NHC holds the velocity to.
+Eigen::Vector2d forward_axis_py(const Eigen::Matrix3d& C_b_v) {
+  const Eigen::Vector3d f = C_b_v.row(0).transpose();
+  return {std::asin(-f.z()), std::atan2(f.y(), f.x())};
+}
+
+// The [config] turns on the mounting (3 deg), lever-arm (0.3 m) and time
+// offset (0.1 s) states. Seed 14: a 0.035 s offset and the mounting's yaw
+// 3.8 deg (what the NHC sees as lateral velocity). Without the mount states
+// the yaw error is the mounting's; without the time-offset state the offset
+// stays 35 ms off; scripts/rough_seeds for the 20 seeds.
+TEST(RoughCar, UrbanDriveLearnsTheMountingTimeOffsetAndLeverArm) {
+  const sim::Simulation sim = urban_car(14);
+  const Drive d = drive_urban(sim);
+  const io::NavTable& s = d.solution;
+  ASSERT_GT(s.rows(), 0u);
+  const std::size_t last = s.rows() - 1;
+
+  const Eigen::Vector2d est = forward_axis_py(
+      sim.config.filter.imu.C_b_v *
+      rot_exp(Eigen::Vector3d(0.0, s.value(last, "mount_pitch_rad"), s.value(last, "mount_yaw_rad"))));
+  const Eigen::Vector2d truth = forward_axis_py(sim.drawn.C_imu_vehicle);
+  EXPECT_LT(std::abs(est.y() - truth.y()), 0.5 * kDegToRad) << "mount yaw " << est.y() * kRadToDeg << " deg, true "
+                                                            << truth.y() * kRadToDeg;
+  EXPECT_LT(std::abs(est.x() - truth.x()), 2.0 * kDegToRad) << "mount pitch " << est.x() * kRadToDeg
+                                                            << " deg, true " << truth.x() * kRadToDeg;
+
+  // The time offset 60 s into the drive (the truth's speed first above 1 m/s).
+  double drive_s = 0.0;
+  for (const NavState& t : sim.truth)
+    if (t.v_e_mps.norm() > 1.0) {
+      drive_s = ns_to_s(t.t_ns);
+      break;
+    }
+  std::size_t i = 0;
+  while (i < last && s.t_s(i) < drive_s + 60.0) ++i;
+  EXPECT_LT(std::abs(s.value(i, "gps_dt_s") - sim.drawn.imu_time_offset_s), 0.01)
+      << "time offset " << s.value(i, "gps_dt_s") << " s at " << s.t_s(i) << " s, true " << sim.drawn.imu_time_offset_s;
+
+  const Eigen::Vector3d lever(s.value(last, "lever_x_m"), s.value(last, "lever_y_m"), s.value(last, "lever_z_m"));
+  const Eigen::Vector3d lever_err = lever - sim.drawn.lever_arm_imu_m;
+  const Eigen::Vector3d config_err = sim.config.filter.gps.lever_arm_b_m - sim.drawn.lever_arm_imu_m;
+  EXPECT_LT(lever_err.head<2>().norm(), 0.05)
+      << "lever arm " << lever.transpose() << ", true " << sim.drawn.lever_arm_imu_m.transpose() << ", config off by "
+      << config_err.transpose();
+  EXPECT_LT(std::abs(lever_err.z()), 0.25) << "lever arm z " << lever.z() << ", true " << sim.drawn.lever_arm_imu_m.z();
+  EXPECT_EQ(d.run.counters.gps_resets, 0);
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ class ConfigDiff {
     NAVD_EQ(states.accel_bias), NAVD_EQ(states.gyro_bias), NAVD_EQ(states.accel_scale);
     NAVD_EQ(states.accel_nonorth), NAVD_EQ(states.gyro_scale), NAVD_EQ(states.gyro_misalign);
     NAVD_EQ(states.accel_temp), NAVD_EQ(states.mag_bias), NAVD_EQ(states.lever_arm);
-    NAVD_EQ(states.gps_time_offset);
+    NAVD_EQ(states.gps_time_offset), NAVD_EQ(states.mount), NAVD_EQ(imu.mount_sigma_rad),
+    NAVD_EQ(gps.lever_arm_turn_rad);
     NAVD_EQ(imu.rate_hz), NAVD_EQ(imu.max_gap_s), NAVD_EQ(imu.accel_vrw_mps_per_sqrts);
     NAVD_EQ(imu.gyro_arw_rad_per_sqrts), NAVD_EQ(imu.bias_process), NAVD_EQ(imu.bias_tau_s);
     NAVD_EQ(imu.accel_bias_sigma_mps2), NAVD_EQ(imu.accel_bias_process);

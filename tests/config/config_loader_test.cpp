@@ -141,13 +141,15 @@ NavdConfig non_default() {
   FilterConfig& f = c.filter;
   StateSelection& s = f.states;
   for (bool* b : {&s.accel_bias, &s.gyro_bias, &s.accel_scale, &s.accel_nonorth, &s.gyro_scale,
-                  &s.gyro_misalign, &s.accel_temp, &s.mag_bias, &s.lever_arm, &s.gps_time_offset})
+                  &s.gyro_misalign, &s.accel_temp, &s.mag_bias, &s.lever_arm, &s.gps_time_offset, &s.mount})
     *b = !*b;
   f.imu.rate_hz = 400.0;
   f.imu.max_gap_s = 0.25;
   f.constraints.nhc_gate_probability = 0.999;
   f.constraints.zupt_gate_probability = 0.99;
   f.imu.C_b_v = euler_to_C_b_n(0.01, -0.02, 3.0);
+  f.imu.mount_sigma_rad = 0.07;
+  f.gps.lever_arm_turn_rad = 2.0;
   f.imu.accel_vrw_mps_per_sqrts = 0.0123;
   f.imu.gyro_arw_rad_per_sqrts = 3.3e-5;
   f.imu.bias_process = BiasProcess::GaussMarkov;

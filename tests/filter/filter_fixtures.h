@@ -15,11 +15,11 @@
 namespace navd::test {
 
 
-/// Every optional block on: the 40-state filter.
+/// Every optional block on: the 42-state filter.
 inline StateSelection all_states() {
   StateSelection s;
   s.accel_scale = s.accel_nonorth = s.gyro_scale = s.gyro_misalign = true;
-  s.accel_temp = s.mag_bias = s.lever_arm = s.gps_time_offset = true;
+  s.accel_temp = s.mag_bias = s.lever_arm = s.gps_time_offset = s.mount = true;
   return s;
 }
 
@@ -70,6 +70,7 @@ inline FilterState realistic_state(unsigned seed = 1) {
   x.mag_bias_b_nT = rnd3(150.0);
   x.lever_arm_b_m = Eigen::Vector3d(0.5, 0.0, -1.5);
   x.gps_time_offset_s = 0.004;
+  x.mount_py_rad = Eigen::Vector2d(1.5, -2.5) * kDegToRad;
   return x;
 }
 
@@ -94,6 +95,7 @@ inline StateVector difference_steps(const StateLayout& L) {
   set(Block::MagBias, 1.0);
   set(Block::LeverArm, 1e-3);
   set(Block::GpsTimeOffset, 1e-5);
+  set(Block::Mount, 1e-5);
   return h;
 }
 
@@ -130,7 +132,8 @@ inline const char* block_name(const StateLayout& L, int i) {
   // clang-format off
   static const char* const names[kBlockCount] = {
       "pos", "vel", "att", "accel_bias", "gyro_bias", "accel_scale", "accel_nonorth",
-      "gyro_scale", "gyro_misalign", "accel_temp", "mag_bias", "lever_arm", "gps_time_offset"};
+      "gyro_scale", "gyro_misalign", "accel_temp", "mag_bias", "lever_arm", "gps_time_offset",
+      "mount"};
   // clang-format on
   for (int b = 0; b < kBlockCount; ++b) {
     const Block bb = static_cast<Block>(b);

@@ -208,9 +208,9 @@ TEST(CovariancePropagation, BlockwiseEqualsDenseProductWith21States) {
       with({&StateSelection::accel_scale, &StateSelection::gyro_scale}), BiasProcess::RandomWalk,
       21);
 }
-TEST(CovariancePropagation, BlockwiseEqualsDenseProductWith40States) {
-  expect_propagate_is_dense_product(test::all_states(), BiasProcess::GaussMarkov, 40);
-  expect_propagate_is_dense_product(test::all_states(), BiasProcess::RandomWalk, 40);
+TEST(CovariancePropagation, BlockwiseEqualsDenseProductWith42States) {
+  expect_propagate_is_dense_product(test::all_states(), BiasProcess::GaussMarkov, 42);
+  expect_propagate_is_dense_product(test::all_states(), BiasProcess::RandomWalk, 42);
 }
 // The solution's covariance carried over the horizon is the navigation block
 // of the full propagation, Q included, for every state set.

@@ -125,7 +125,7 @@ TEST(StatusReport, SensorErrorsAreTheActiveSensorStatesWithSigmas) {
 TEST(StatusReport, FullTablesFitTheDocumentedBuffer) {
   StateSelection all;
   all.accel_scale = all.accel_nonorth = all.gyro_scale = all.gyro_misalign = all.accel_temp = true;
-  all.mag_bias = all.lever_arm = all.gps_time_offset = true;
+  all.mag_bias = all.lever_arm = all.gps_time_offset = all.mount = true;
   const StateLayout L(all);
   Solution s = test::known_solution();
   s.sigma = StateVector::Constant(L.n(), -1.234567891e-3);

@@ -33,7 +33,7 @@ void add_states(StateSelection& s, const std::string& list) {
                  : k == "gyro_scale" ? &s.gyro_scale : k == "gyro_misalign" ? &s.gyro_misalign
                  : k == "accel_temp" ? &s.accel_temp : k == "mag_bias" ? &s.mag_bias
                  : k == "lever_arm" ? &s.lever_arm : k == "gps_time_offset" ? &s.gps_time_offset
-                 : nullptr;
+                 : k == "mount" ? &s.mount : nullptr;
     if (!flag) throw CLI::ValidationError("--states", "unknown state block '" + k + "' (the [states] keys)");
     *flag = true;
   }

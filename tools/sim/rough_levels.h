@@ -97,6 +97,11 @@ struct UserConfigLevels {
   double scale_sigma = 0.0;         // accelerometer and gyro scale states (0: off)
   double misalign_sigma = 0.0;      // non-orthogonality and misalignment states (0: off)
   double lever_arm_error_m = 0.0;   // the config's lever arm off by U(0, this) in a random direction
+  // What the user believes of the unknowns (0: the state off): the lever
+  // arm's sigma (m), the time offset's (s) and the mounting's (rad).
+  double lever_arm_sigma_m = 0.0;
+  double time_offset_sigma_s = 0.0;
+  double mount_sigma_rad = 0.0;
 };
 
 }  // namespace navd::sim

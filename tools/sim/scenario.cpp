@@ -225,6 +225,9 @@ void read_user_config(TableReader r, UserConfigLevels& c) {
   c.scale_sigma = r.non_negative("scale_sigma_ppm", 0.0) * 1e-6;
   c.misalign_sigma = r.non_negative("misalign_sigma_urad", 0.0) * 1e-6;
   c.lever_arm_error_m = r.non_negative("lever_arm_error_m", 0.0);
+  c.lever_arm_sigma_m = r.non_negative("lever_arm_sigma_m", 0.0);
+  c.time_offset_sigma_s = r.non_negative("time_offset_sigma_s", 0.0);
+  c.mount_sigma_rad = r.non_negative("mount_sigma_deg", 0.0) * kDegToRad;
   r.finish();
 }
 

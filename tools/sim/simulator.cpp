@@ -44,6 +44,12 @@ void apply_user_config(const Scenario& sc, const DrawnParameters& d, NavdConfig&
   i.accel_scale_sigma = i.gyro_scale_sigma = level_or(u.scale_sigma, i.accel_scale_sigma);
   i.accel_nonorth_sigma = i.gyro_misalign_sigma = level_or(u.misalign_sigma, i.accel_nonorth_sigma);
   f.gps.lever_arm_b_m = d.lever_arm_config_m;
+  f.states.lever_arm = u.lever_arm_sigma_m > 0.0;
+  f.gps.lever_arm_sigma_m = level_or(u.lever_arm_sigma_m, f.gps.lever_arm_sigma_m);
+  f.states.gps_time_offset = u.time_offset_sigma_s > 0.0;
+  f.gps.time_offset_sigma_s = level_or(u.time_offset_sigma_s, f.gps.time_offset_sigma_s);
+  f.states.mount = u.mount_sigma_rad > 0.0;
+  i.mount_sigma_rad = level_or(u.mount_sigma_rad, i.mount_sigma_rad);
   f.constraints.zupt_sigma_mps = FilterConfig().constraints.zupt_sigma_mps;
 }
 
