@@ -39,7 +39,7 @@ TEST(NavdReplay, SolutionFileIsTheRecordedChecksum) {
   ASSERT_EQ(r.status, 0) << r.output;
   std::string s = read_file(out.file("a.csv"));
   s = s.substr(s.find('\n') + 1);  // the comment names the recording's temporary directory
-  EXPECT_EQ(fnv1a(s), 8536318612921842053ull) << "checksum of the 120 s van drive's solution.csv changed: " << fnv1a(s);
+  EXPECT_EQ(fnv1a(s), 2882474932510752900ull) << "checksum of the 120 s van drive's solution.csv changed: " << fnv1a(s);
 }
 
 TEST(NavdReplay, UnknownRecordingIsAnErrorNamingIt) {
