@@ -26,8 +26,7 @@ class StreamDevice final : public Device {
   std::string name() const override { return name_; }
   void open() override { transport_.open(); }
   void step() override { transport_.poll(kStepTimeout_ns); }
-  std::uint64_t reconnects() const override { return transport_.health().counters().reconnects; }
-  bool stale(std::int64_t now_ns) const override { return transport_.health().stale(now_ns); }
+  const drv::StreamHealth& health() const override { return transport_.health(); }
   drv::Decoder& decoder() override { return decoder_; }
   std::string clock_note() const override {
     if constexpr (std::is_same_v<Transport, drv::CanSocket>)
@@ -69,8 +68,7 @@ class RegisterDevice final : public Device {
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
     poll_(client_, decoder_, drv::monotonic_ns());
   }
-  std::uint64_t reconnects() const override { return client_.health().counters().reconnects; }
-  bool stale(std::int64_t now_ns) const override { return client_.health().stale(now_ns); }
+  const drv::StreamHealth& health() const override { return client_.health(); }
   drv::Decoder& decoder() override { return decoder_; }
 
  private:
@@ -100,8 +98,7 @@ class GpsDevice final : public Device {
   std::string name() const override { return "gps: serial " + path_; }
   void open() override { driver_.open(); }
   void step() override { driver_.poll(kStepTimeout_ns); }
-  std::uint64_t reconnects() const override { return driver_.port().health().counters().reconnects; }
-  bool stale(std::int64_t now_ns) const override { return driver_.port().health().stale(now_ns); }
+  const drv::StreamHealth& health() const override { return driver_.port().health(); }
   drv::Decoder& decoder() override { return driver_.decoder(); }
 
  private:

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "config/config_loader.h"
+#include "drivers/transport/stream_health.h"
 #include "drivers/decoder.h"
 #include "drivers/imu/adc_imu_decoder.h"
 
@@ -23,9 +24,9 @@ class Device {
   /// Throws std::runtime_error naming the device when it cannot open.
   virtual void open() = 0;
   virtual void step() = 0;
-  /// The transport's health: reopens so far, and whether the stream is stale.
-  virtual std::uint64_t reconnects() const = 0;
-  virtual bool stale(std::int64_t now_ns) const = 0;
+  /// The transport's health: reopens so far, whether the stream is stale,
+  /// and after how long a silence it is.
+  virtual const drv::StreamHealth& health() const = 0;
   /// The device's decoder, for the driver thread (mark_stale, counters).
   virtual drv::Decoder& decoder() = 0;
   /// Where the records' times come from, for the log once open ("" when

@@ -71,17 +71,25 @@ void SensorThread::open_with_backoff() {
 
 void SensorThread::run() {
   open_with_backoff();
-  // Stale until the first data: only a loss after data is news.
-  bool was_stale = true, had_data = false;
+  // Stale until the first data: a loss after data is news, and so is a
+  // device that opens but stays silent for longer than its stale limit.
+  bool was_stale = true, had_data = false, silence_told = false;
+  const std::int64_t opened_ns = drv::monotonic_ns();
   std::uint64_t reconnects = 0;
   std::int64_t next_counters = 0;
   while (!stop_) {
     device_->step();
     const std::int64_t now = drv::monotonic_ns();
-    const bool stale = device_->stale(now);
+    const drv::StreamHealth& h = device_->health();
+    const bool stale = h.stale(now);
     if (stale && !was_stale) {
       device_->decoder().mark_stale(now);
       log(Priority::Warning, device_->name() + ": no data; the stream is stale");
+    }
+    if (stale && !had_data && !silence_told && now - opened_ns > h.stale_after_ns()) {
+      silence_told = true;
+      log(Priority::Warning, device_->name() + ": open, but no data since; the stream is stale (check the " +
+                                 "device's power, wiring and settings: baud rate, address, output messages)");
     }
     if (!stale && was_stale) {
       if (had_data) log(Priority::Notice, device_->name() + ": data again");
@@ -89,8 +97,8 @@ void SensorThread::run() {
     }
     was_stale = stale;
     health_.stale = stale;
-    if (device_->reconnects() != reconnects) {
-      reconnects = device_->reconnects();
+    if (h.counters().reconnects != reconnects) {
+      reconnects = h.counters().reconnects;
       log(Priority::Notice, device_->name() + ": reconnected (" + std::to_string(reconnects) + " so far)");
     }
     health_.reconnects = reconnects;

@@ -21,6 +21,7 @@
 #include "tests/support/notify_socket.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/van_drive.h"
+#include "tests/transport/pty.h"
 
 namespace navd::test {
 namespace {
@@ -64,6 +65,29 @@ TEST(NavdLive, MissingDevicesAreReportedAndRetriedAndSigtermStopsItCleanly) {
     EXPECT_EQ(n, 1) << device << "\n" << log;
   }
   EXPECT_NE(log.find("<6>navd: stopping on SIGTERM"), std::string::npos) << log;
+}
+
+// Serial devices that open (ptys nobody writes to) but never send a byte:
+// each is reported once, after its stale limit (2 s), with what to check,
+// not silently left stale.
+TEST(NavdLive, ADeviceThatOpensButNeverSendsIsReportedOnce) {
+  TempDir dir;
+  const std::string cfg = missing_devices_config(dir);
+  Pty gps, mag;
+  gps.link_as(dir.file("no-gps-tty"));
+  mag.link_as(dir.file("no-mag-tty"));
+  NotifySocket notify(dir.file("notify"));
+  NavdProcess navd(cfg, notify.path(), dir.file("stderr"));
+  EXPECT_TRUE(notify.wait_for("READY=1", 10.0)) << notify.got() << navd.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(3500));
+  navd.stop(SIGTERM);
+  const std::string log = navd.log();
+  for (const std::string& device : {dir.file("no-gps-tty"), dir.file("no-mag-tty")}) {
+    const std::regex line("<4>navd: [^\n]*serial " + std::regex_replace(device, std::regex("[.]"), "[.]") +
+                          ": open, but no data since[^\n]*baud rate");
+    const auto n = std::distance(std::sregex_iterator(log.begin(), log.end(), line), std::sregex_iterator());
+    EXPECT_EQ(n, 1) << device << "\n" << log;
+  }
 }
 
 // A notify socket whose reader has stopped reading: the watchdog pings fill
