@@ -151,10 +151,10 @@ void Navigator::accept_imu(const ImuSample& s) {
 
 void Navigator::push_gps(const GpsSample& g) {
   ++counters_.gps_received;
-  const bool finite = std::isfinite(g.lat_rad) && std::isfinite(g.lon_rad) && std::isfinite(g.h_m) &&
-                      g.sigma_r_n_m.allFinite() && (g.sigma_r_n_m.array() > 0.0).all() &&
-                      (!g.has_velocity || (g.v_n_mps.allFinite() && g.sigma_v_mps > 0.0));
-  if (!finite || !plausible_gps(g) || g.fix == GpsFix::None) {
+  // plausible_gps refuses non-finite coordinates and velocities too.
+  const bool sigmas = g.sigma_r_n_m.allFinite() && (g.sigma_r_n_m.array() > 0.0).all() &&
+                      (!g.has_velocity || g.sigma_v_mps > 0.0);
+  if (!sigmas || !plausible_gps(g) || g.fix == GpsFix::None) {
     ++counters_.gps_invalid;
     return;
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/units.h"
 #include "tools/cal/apply.h"
@@ -120,15 +121,15 @@ ThermalResult fit_thermal(const std::string& path, const drv::ImuCalibration& ca
                                 " cooling samples");
   r.T_min_C = *std::min_element(T.begin(), T.end());
   r.T_max_C = *std::max_element(T.begin(), T.end());
-  r.temp_C = T;
-  r.accel_error_mps2 = ea;
-  r.gyro_error_radps = eg;
   for (int i = 0; i < 3; ++i) {
     r.accel[i] = fit_axis(T, ea[i], all, up, down, o.accel_order, o.reference_C,
                           std::string("accelerometer ") + kAxisNames[i]);
     r.gyro[i] =
         fit_axis(T, eg[i], all, up, down, o.gyro_order, o.reference_C, std::string("gyro ") + kAxisNames[i]);
   }
+  r.temp_C = T;
+  r.accel_error_mps2 = std::move(ea);
+  r.gyro_error_radps = std::move(eg);
   return r;
 }
 
