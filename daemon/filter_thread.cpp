@@ -100,7 +100,9 @@ void FilterThread::fill_sensors(std::int64_t now) {
     s.age_s = a.last_arrival_ns == INT64_MIN ? runtime::kUnknown : ns_to_s(now - a.last_arrival_ns);
     s.temperature_C = a.has_temperature ? a.temp_C : runtime::kUnknown;
     if (v.health) {
-      s.stale = v.health->stale;
+      // A stalled thread cannot mark its own stream stale.
+      s.stalled = stalled(*v.health, now);
+      s.stale = v.health->stale || s.stalled;
       s.reconnects = static_cast<std::int64_t>(v.health->reconnects);
       s.decode_errors = static_cast<std::int64_t>(v.health->decode_errors);
     }

@@ -16,6 +16,7 @@
 #include "daemon/recorder.h"
 #include "daemon/sensor_thread.h"
 #include "drivers/imu/calibration_file.h"
+#include "drivers/transport/clock.h"
 #include "drivers/navlog/navlog_writer.h"
 #include "runtime/calibration_prior.h"
 #include "runtime/log_inputs.h"
@@ -144,11 +145,12 @@ int run_live(const NavdConfig& cfg_in, const std::string& config_path) {
       {make_mag_device(cfg, decoders.mag(), sink, recorder_of(2)), "navd-mag", &th.mag, drv::Source::Mag}};
   std::vector<std::unique_ptr<SensorThread>> threads;
   std::vector<SensorView> views;
+  std::vector<std::string> names;
   for (Sensor& s : sensors) {
     if (!s.device) continue;
-    const std::string name = s.device->name();
+    names.push_back(s.device->name());
     threads.push_back(std::make_unique<SensorThread>(std::move(s.device), s.thread_name, *s.settings));
-    views.push_back({name, s.source, &threads.back()->health()});
+    views.push_back({names.back(), s.source, &threads.back()->health()});
   }
   if (threads.empty()) throw std::runtime_error(config_path + ": no device has a link ([*.device] link)");
 
@@ -161,8 +163,10 @@ int run_live(const NavdConfig& cfg_in, const std::string& config_path) {
   filter.notifier().ready();
   log(Priority::Info, "running with " + std::to_string(threads.size()) + " sensors; config " + config_path);
 
-  // The main thread: signals, and between them the state file's saving.
+  // The main thread: signals, and between them the state file's saving and
+  // the news of a driver thread that stalls or runs again.
   const timespec wake{1, 0};
+  std::vector<bool> told_stalled(threads.size(), false);
   int sig = 0;
   for (;;) {
     sig = sigtimedwait(&signals, nullptr, &wake);
@@ -170,6 +174,15 @@ int run_live(const NavdConfig& cfg_in, const std::string& config_path) {
     if (sig == SIGHUP) reload(config_path, filter);
     SensorErrors e;
     if (filter.take_sensor_errors(e)) save_state(cfg, e);
+    for (std::size_t i = 0; i < threads.size(); ++i)
+      if (const bool s = stalled(threads[i]->health(), drv::monotonic_ns()); s != told_stalled[i]) {
+        told_stalled[i] = s;
+        log(s ? Priority::Error : Priority::Notice,
+            names[i] + (s ? ": the driver thread has not come back from the device for over " +
+                                std::to_string(kDriverStall_ns / 1'000'000'000) +
+                                " s (stalled); its stream is stale, the other sensors go on"
+                          : ": the driver thread runs again"));
+      }
   }
   log(Priority::Info, std::string("stopping on ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"));
   for (auto& t : threads) t->stop();

@@ -53,6 +53,7 @@ void SensorThread::stop() {
 void SensorThread::open_with_backoff() {
   drv::Backoff backoff{drv::BackoffConfig{}};
   while (!stop_) {
+    health_.alive_ns = drv::monotonic_ns();
     try {
       device_->open();
       log(Priority::Info, device_->name() + ": open");
@@ -64,8 +65,10 @@ void SensorThread::open_with_backoff() {
         log(Priority::Warning, std::string(e.what()) + "; retrying, the other sensors go on");
     }
     // Sleep the delay in short slices, so that a stop request is seen.
-    for (std::int64_t left = backoff.next(); left > 0 && !stop_; left -= 100'000'000)
+    for (std::int64_t left = backoff.next(); left > 0 && !stop_; left -= 100'000'000) {
       std::this_thread::sleep_for(std::chrono::nanoseconds(std::min<std::int64_t>(left, 100'000'000)));
+      health_.alive_ns = drv::monotonic_ns();
+    }
   }
 }
 
@@ -80,6 +83,7 @@ void SensorThread::run() {
   while (!stop_) {
     device_->step();
     const std::int64_t now = drv::monotonic_ns();
+    health_.alive_ns = now;
     const drv::StreamHealth& h = device_->health();
     const bool stale = h.stale(now);
     if (stale && !was_stale) {

@@ -13,7 +13,7 @@ void write_sensors(JsonWriter& w, const StatusReport& r) {
   for (int i = 0; i < std::min(r.n_sensors, kMaxStatusSensors); ++i) {
     const SensorStatus& s = r.sensors[i];
     w.begin_object().string("name", s.name).number("rate_hz", s.rate_hz, 2).number("age_s", s.age_s, 3);
-    w.integer("decode_errors", s.decode_errors).boolean("stale", s.stale);
+    w.integer("decode_errors", s.decode_errors).boolean("stale", s.stale).boolean("stalled", s.stalled);
     w.integer("reconnects", s.reconnects).number("temperature_C", s.temperature_C, 2).end_object();
   }
   w.end_array();

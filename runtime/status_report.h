@@ -24,9 +24,10 @@ struct SensorStatus {
   double rate_hz = 0.0;    // samples per second over the last reporting interval
   double age_s = kUnknown;  // since the last sample arrived; unknown before the first
   std::int64_t decode_errors = 0;
-  bool stale = false;  // the transport's health says stale
+  bool stale = false;    // the transport's health says stale, or the driver thread is stalled
   std::int64_t reconnects = 0;
   double temperature_C = kUnknown;  // the sensor's own temperature, where it reports one
+  bool stalled = false;  // the driver thread has not come back from its device (daemon/sensor_thread.h)
 };
 
 struct QueueStatus {

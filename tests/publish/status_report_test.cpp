@@ -30,7 +30,7 @@ StatusReport filled_report() {
   r.mode = NavStatus::Coasting;
   r.uptime_s = 42.0;
   r.sensors[0] = {"imu", 200.0, 0.004, 0, false, 0, kUnknown};
-  r.sensors[1] = {"gps", 0.0, 31.5, 17, true, 2, kUnknown};
+  r.sensors[1] = {"gps", 0.0, 31.5, 17, true, 2, kUnknown, true};
   r.sensors[2] = {"mag", 50.0, 0.02, 1, false, 0, 23.75};
   r.n_sensors = 3;
   r.queues[0] = {"imu", 1024, 12, 0};
@@ -63,6 +63,8 @@ TEST(StatusReport, SensorsQueuesRecorderAndDaemonFigures) {
   EXPECT_EQ(j["sensors"][1]["age_s"].get<double>(), 31.5);
   EXPECT_EQ(j["sensors"][1]["decode_errors"], 17);
   EXPECT_EQ(j["sensors"][1]["stale"], true);
+  EXPECT_EQ(j["sensors"][1]["stalled"], true);
+  EXPECT_EQ(j["sensors"][0]["stalled"], false);
   EXPECT_EQ(j["sensors"][1]["reconnects"], 2);
   EXPECT_EQ(j["sensors"][2]["temperature_C"].get<double>(), 23.75);
   ASSERT_EQ(j["queues"].size(), 2u);

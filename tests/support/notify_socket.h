@@ -55,6 +55,13 @@ class NotifySocket {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
+  /// How many datagrams that arrived were exactly `what` ("WATCHDOG=1").
+  std::size_t count(const std::string& what) const {
+    const std::string all = "\n" + got(), line = "\n" + what + "\n";
+    std::size_t n = 0;
+    for (std::size_t p = 0; (p = all.find(line, p)) != std::string::npos; p += line.size() - 1) ++n;
+    return n;
+  }
   /// Everything that arrived, a line per datagram.
   std::string got() const {
     std::lock_guard<std::mutex> lock(m_);
