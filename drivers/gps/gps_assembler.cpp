@@ -71,6 +71,13 @@ void EpochAssembler::note_time(std::int64_t gps_ns) {
   last_gps_ns_ = gps_ns;
 }
 
+// The receiver's leap count; a change after it first gave one is a leap second.
+void EpochAssembler::set_leap(int leap_s) {
+  if (leap_from_receiver_ && leap_s != leap_s_) ++counters_.leap_changes;
+  leap_from_receiver_ = true;
+  leap_s_ = leap_s;
+}
+
 // The week of a time of week from the last GPS time seen, rolling over when
 // the time of week went back by more than half a week.
 bool EpochAssembler::week_for(std::uint32_t itow_ms, int& week) const {

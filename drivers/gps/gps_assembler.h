@@ -15,7 +15,12 @@
 //   BESTXYZB is a whole epoch.
 // - Leap seconds: from NAV-TIMEGPS, or the UTC time of NAV-PVT, HNR-PVT or
 //   NAV-TIMEUTC when the receiver says it is fully resolved, else the
-//   configured value; NMEA times are converted with the latest one.
+//   configured value; NMEA times are converted with the latest one. A
+//   second 60 in NMEA (UTC 23:59:60) is a leap second being inserted: GPS
+//   time runs on through it, and from the next UTC day GPS - UTC is one
+//   more. NMEA cannot say that a leap second was removed (23:59:58 followed
+//   by 00:00:00; none ever was): the GPS time would then run 1 s fast until
+//   a receiver's leap count corrects it.
 // - Auto mode: while binary navigation messages come, NMEA epochs are not
 //   handed on (a u-blox printing both would give every epoch twice): those
 //   up to 1.5 binary steps after the last binary message; later ones are
@@ -47,6 +52,7 @@ struct AssemblerCounters {
   std::uint64_t late = 0;         // messages after their epoch was handed on (dates still used)
   std::uint64_t nmea_ignored = 0; // NMEA epochs beside binary navigation messages (auto mode)
   std::uint64_t held = 0;         // NMEA epochs held for a date, then handed on
+  std::uint64_t leap_changes = 0; // GPS - UTC changed after the receiver first gave it (a leap second)
 };
 
 class EpochAssembler {
@@ -112,8 +118,12 @@ class EpochAssembler {
   bool beside_binary(std::int64_t tod_ms);
   bool week_for(std::uint32_t itow_ms, int& week) const;
   void note_time(std::int64_t gps_ns);
+  void set_leap(int leap_s);
 
   int leap_s_;
+  bool leap_from_receiver_ = false;  // leap_s_ is the receiver's, not the config's
+  // After a UTC 23:59:60 in NMEA: the UTC day from which leap_s_ is one more.
+  std::int64_t leap_day_ = INT64_MAX;
   bool nmea_beside_binary_, binary_seen_ = false;
   bool nmea_live_ = true;  // NMEA epochs are handed on (auto mode)
   // The UTC time of day of the last binary navigation message and the step

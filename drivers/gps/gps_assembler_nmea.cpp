@@ -153,6 +153,14 @@ void EpochAssembler::hold(const NmeaOpen& o) {
 
 void EpochAssembler::hand_on_nmea(GpsEpoch e, std::int64_t day, std::int64_t tod_ms,
                                   EpochSink& out) {
+  // 23:59:60 is the leap count's last second (utc_to_gps_ns runs on through
+  // it); the next day starts with one more.
+  if (tod_ms >= kDay_ms) leap_day_ = day + 1;
+  if (day >= leap_day_) {
+    leap_day_ = INT64_MAX;
+    ++leap_s_;
+    ++counters_.leap_changes;
+  }
   e.leap_s = leap_s_;
   e.gps_ns = utc_to_gps_ns(day, tod_ms, leap_s_);
   has_day_ = true;

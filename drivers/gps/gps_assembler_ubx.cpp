@@ -43,8 +43,7 @@ bool EpochAssembler::utc_week(std::uint32_t itow_ms, const UbxUtc& u, int& week)
   const std::int64_t est = utc + static_cast<std::int64_t>(leap_s_) * kNsPerS;
   week = static_cast<int>(std::llround(static_cast<double>(est - tow_ns) / kWeek_ns));
   if (u.fully_resolved) {
-    leap_s_ = static_cast<int>(
-        std::llround(1e-9 * static_cast<double>(gps_from_week_tow(week, tow_ns) - utc)));
+    set_leap(static_cast<int>(std::llround(1e-9 * static_cast<double>(gps_from_week_tow(week, tow_ns) - utc))));
   }
   return true;
 }
@@ -172,7 +171,7 @@ void EpochAssembler::add(const UbxNavPosllh& m, std::int64_t t_rx_ns, EpochSink&
 // Time messages are taken even when late: the week and the leap seconds are
 // the receiver's state, not only the epoch's.
 void EpochAssembler::add(const UbxNavTimegps& m, std::int64_t t_rx_ns, EpochSink& out) {
-  if (m.leap_valid) leap_s_ = m.leap_s;
+  if (m.leap_valid) set_leap(m.leap_s);
   const bool timed = m.week_valid && m.tow_valid;
   time_message(m.itow_ms, kTimegpsType, timed,
                gps_from_week_tow(m.week, m.itow_ms * 1000000LL + m.ftow_ns), t_rx_ns, out);

@@ -93,6 +93,7 @@ void GpsDecoder::visit_counters(const CounterVisitor& v) const {
   v("epochs_no_position", a.no_position);
   v("late_messages", a.late);
   v("nmea_ignored", a.nmea_ignored);
+  v("leap_second_changes", a.leap_changes);
   v("below_min_fix", below_min_fix_);
   v("epochs_no_height", no_height_);
   const GpsClockCounters& c = clock_.counters();

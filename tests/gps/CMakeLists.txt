@@ -3,6 +3,7 @@
 navd_add_test(test_gps LABEL unit
   SOURCES lexer_test.cpp documented_test.cpp parser_test.cpp assembler_test.cpp receiver_test.cpp
           roundtrip_test.cpp clock_test.cpp decoder_test.cpp setup_test.cpp capture_test.cpp
+          time_crossing_test.cpp
   LIBS navdrivers)
 add_dependencies(test_gps navtool)
 
