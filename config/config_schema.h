@@ -124,6 +124,10 @@ void visit_schema(V& v, Config& c) {
             "fixes per innovation-consistency test that scales the receiver's sigmas (0: face value)");
   v.number("sigma_scale_max", gps.sigma_scale_max, kSI, Range::Positive,
            "largest factor on the receiver's sigmas from the innovations");
+  v.number("sigma_scale_max_rtk", gps.sigma_scale_max_rtk, kSI, Range::Positive,
+           "the same over a window of RTK-fixed fixes only");
+  v.number("noise_scale_max", gps.noise_scale_max, kSI, Range::Positive,
+           "largest factor on the IMU's white-noise sigmas for the innovations' excess the receiver's may not take (1: never)");
   v.integer("inflate_after_rejections", gps.inflate_after_rejections, 0, 100000,
             "consecutive rejected fixes that inflate the position and velocity covariance (0: never)");
 

@@ -48,7 +48,7 @@ Navigator::Navigator(const FilterConfig& cfg, const MagneticReference* mag_ref)
       half_period_ns_(s_to_ns(0.5 / cfg.imu.rate_hz)),
       collector_(cfg_, L_, imu_, mag_ref),
       gps_check_(consistency_config(cfg.gps)),
-      gps_vel_check_(consistency_config(cfg.gps)),
+      gps_vel_check_(consistency_config(cfg.gps, true)),
       delay_(cfg),
       records_(kMaxUpdateRecords),
       P_(StateMatrix::Zero(L_.n(), L_.n())),
@@ -284,15 +284,19 @@ void Navigator::fuse_epoch(const ImuSample& s, std::int64_t previous_t_ns) {
     if (st.outcome[i].type == MeasType::GpsPos) {
       gps_seen = true;
       gps_ok = st.outcome[i].accepted;
-      const double inflation = gps_check_.observe(st.outcome[i].nis, st.outcome[i].dim, gates[i], gps_ok);
-      if (inflation > 1.0) inflate_pos_vel(inflation);
+      const GpsFix fix = collector_.epoch_gps().fix;
+      const double inflation = gps_check_.observe(st.outcome[i].nis, st.outcome[i].dim, gates[i], gps_ok,
+                                                  fix == GpsFix::RtkFixed || fix == GpsFix::RtkFloat);
+      prop_.set_white_noise_scale(gps_check_.noise_scale());
+      counters_.imu_noise_scale = std::sqrt(gps_check_.noise_scale());
+      if (inflation > 1.0) inflate_nav(inflation);
       collector_.set_gps_variance_scale(gps_check_.variance_scale());
       counters_.gps_sigma_scale = std::sqrt(gps_check_.variance_scale());
       counters_.gps_inflations = gps_check_.inflations() + gps_vel_check_.inflations();
     } else if (st.outcome[i].type == MeasType::GpsVel) {
       const double inflation = gps_vel_check_.observe(st.outcome[i].nis, st.outcome[i].dim, gates[i],
                                                       st.outcome[i].accepted);
-      if (inflation > 1.0) inflate_pos_vel(inflation);
+      if (inflation > 1.0) inflate_nav(inflation);
       collector_.set_gps_velocity_variance_scale(gps_vel_check_.variance_scale());
       counters_.gps_velocity_sigma_scale = std::sqrt(gps_vel_check_.variance_scale());
       counters_.gps_inflations = gps_check_.inflations() + gps_vel_check_.inflations();
@@ -327,12 +331,15 @@ void Navigator::fuse_epoch(const ImuSample& s, std::int64_t previous_t_ns) {
   }
 }
 
-void Navigator::inflate_pos_vel(double factor) {
-  // D P D with D = sqrt(factor) on the position and velocity rows: their
-  // variances grow by the factor, their correlations (with the attitude and
-  // the sensor errors) are kept, and P stays positive definite.
+void Navigator::inflate_nav(double factor) {
+  // D P D with D = sqrt(factor) on the position, velocity and attitude
+  // rows: their variances grow by the factor, their correlations (with each
+  // other and the sensor errors) are kept, and P stays positive definite.
+  // The attitude too: a run of rejections is most often a tilt or heading
+  // error shown up in a turn, and only an attitude with room to move lets
+  // the next fix correct it instead of bending the velocity.
   const double k = std::sqrt(factor);
-  for (int b : {L_.at(Block::Pos), L_.at(Block::Vel)}) {
+  for (int b : {L_.at(Block::Pos), L_.at(Block::Vel), L_.at(Block::Att)}) {
     P_.middleRows<3>(b) *= k;
     P_.middleCols<3>(b) *= k;
   }

@@ -105,7 +105,7 @@ class Navigator {
   void add_static(const ImuSample& s);
   void fuse_epoch(const ImuSample& s, std::int64_t previous_t_ns);
   void reset_to_gps(const GpsSample& g);
-  void inflate_pos_vel(double factor);
+  void inflate_nav(double factor);
   void record(std::int64_t t_ns, const UpdateStats& st);
   bool healthy() const;
   void apply_initial_sensor_errors();
@@ -120,7 +120,7 @@ class Navigator {
   std::int64_t half_period_ns_;
   EpochCollector collector_;
   GpsConsistency gps_check_;      // position fixes: sigma scale and inflation
-  GpsConsistency gps_vel_check_;  // velocity fixes: inflation only
+  GpsConsistency gps_vel_check_;  // velocity fixes: sigma scale and inflation
   DelayLine delay_;  // samples the delayed filter has not reached yet
   RingBuffer<UpdateRecord> records_;
 

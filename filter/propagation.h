@@ -58,6 +58,12 @@ class CovariancePropagator {
   /// Diagonal of the discrete process noise Q over dt_s.
   StateVector process_noise(double dt_s) const;
 
+  /// Factor (>= 1) on the variance of the IMU's white noise (the velocity
+  /// and attitude random walks of imu.accel_vrw and imu.gyro_arw): what the
+  /// GPS innovations show the motion adds to the sensor's own noise
+  /// (filter/gps_consistency.h). 1 at construction.
+  void set_white_noise_scale(double k2) { white_scale_ = k2; }
+
  private:
   // out = a F_n^T (a has n columns).
   template <typename A, typename Out>
@@ -70,6 +76,7 @@ class CovariancePropagator {
 
   StateLayout L_;
   StateVector q_psd_;  // white-noise power spectral density per state
+  double white_scale_ = 1.0;  // on the velocity and attitude entries of q_psd_
   StateVector tau_inv_;  // 1/tau of Gauss-Markov states, else 0
   StateVector gm_var_;   // steady-state variance of Gauss-Markov states
   bool gauss_markov_ = false;  // any state is Gauss-Markov (else every sensor row of Phi is the identity's)

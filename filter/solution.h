@@ -63,6 +63,7 @@ struct NavCounters {
   std::int64_t gps_inflations = 0;  // covariance inflated after a run of rejections
   double gps_sigma_scale = 1.0;     // factor on the receiver's position sigmas from the innovations
   double gps_velocity_sigma_scale = 1.0;  // the same for its velocity sigmas
+  double imu_noise_scale = 1.0;     // factor on the IMU's white-noise sigmas from the position innovations
   std::int64_t gps_stale = 0;       // flagged stale (fused: the fix itself is whole)
   std::int64_t mag_received = 0;
   std::int64_t mag_invalid = 0;     // non-finite or implausible field

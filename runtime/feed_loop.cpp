@@ -71,6 +71,7 @@ std::string run_summary(const FeedResult& r) {
   if (c.gps_inflations) o << ", " << c.gps_inflations << " covariance inflations after rejections";
   if (c.gps_sigma_scale != 1.0) o << ", receiver sigmas scaled by " << c.gps_sigma_scale;
   if (c.gps_velocity_sigma_scale != 1.0) o << ", velocity sigmas by " << c.gps_velocity_sigma_scale;
+  if (c.imu_noise_scale != 1.0) o << ", IMU white noise by " << c.imu_noise_scale;
   if (c.gps_stale) o << ", " << c.gps_stale << " after lost data";
   o << "\nmag: " << c.mag_received << " received, " << c.mag_invalid << " invalid, " << c.mag_late << " late, "
     << c.mag_gate_magnitude << " magnitude-gated, " << c.mag_gate_dip << " dip-gated";

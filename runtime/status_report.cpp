@@ -42,6 +42,8 @@ void write_filter(JsonWriter& w, const NavCounters& c) {
   w.integer("gps_received", c.gps_received);
   w.integer("gps_invalid", c.gps_invalid).integer("gps_late", c.gps_late);
   w.integer("gps_dropped", c.gps_dropped).integer("gps_resets", c.gps_resets);
+  w.integer("gps_inflations", c.gps_inflations).number("gps_sigma_scale", c.gps_sigma_scale, 4);
+  w.number("gps_velocity_sigma_scale", c.gps_velocity_sigma_scale, 4).number("imu_noise_scale", c.imu_noise_scale, 4);
   w.integer("mag_received", c.mag_received).integer("mag_invalid", c.mag_invalid);
   w.integer("mag_late", c.mag_late).integer("mag_dropped", c.mag_dropped);
   w.integer("mag_gate_magnitude", c.mag_gate_magnitude).integer("mag_gate_dip", c.mag_gate_dip);

@@ -46,8 +46,46 @@ TEST(RoughCar, UrbanDriveKeepsTheReceiversHonestFixesWithoutAReset) {
   EXPECT_LT(share(c.rejected[pos], c.fused[pos]), 0.02) << c.rejected[pos] << " position fixes rejected";
   EXPECT_LT(share(c.rejected[vel], c.fused[vel]), 0.01) << c.rejected[vel] << " velocity fixes rejected";
   EXPECT_EQ(c.gps_resets, 0);
-  EXPECT_GT(c.gps_velocity_sigma_scale, 2.0) << "1 cm/s reported, 3 cm/s true";
+  // 1 cm/s reported, 3 cm/s true: the velocity scale took all of it (3.1)
+  // until the position innovations' excess beyond the RTK bound went to the
+  // IMU's white noise (4.2 here), whose wider velocity covariance takes part.
+  EXPECT_GT(c.gps_velocity_sigma_scale, 1.5);
   EXPECT_EQ(c.numerical_faults, 0);
+}
+
+// The same drive with the IMU noise of the datasheet (ARW 0.3 deg/sqrt(h),
+// VRW 0.06 m/s/sqrt(h)), what a user first writes, where the engine's
+// vibration makes the white noise about 30 times that: the position
+// innovations' excess beyond the RTK receiver's bound goes to the IMU's
+// white noise (docs/filter.md, "IMU noise scale"). With that factor off
+// (gps.noise_scale_max = 1) the same drive rejects far more.
+TEST(RoughCar, UrbanDriveWithDatasheetNoiseTakesTheVibrationFromTheInnovations) {
+  const sim::Simulation sim = urban_car(1);
+  NavdConfig cfg = sim.config;
+  cfg.filter.imu.gyro_arw_rad_per_sqrts = 0.3 * kDegToRad / 60.0;
+  cfg.filter.imu.accel_vrw_mps_per_sqrts = 0.06 / 60.0;
+  DriveInputs in;
+  in.mag = false;
+  const int pos = static_cast<int>(MeasType::GpsPos);
+  const auto rejected_share = [&](const Drive& d) {
+    return share(d.run.counters.rejected[pos], d.run.counters.fused[pos]);
+  };
+  const Drive d = run_drive(sim, cfg, 70.0, in);
+  std::cout << post::format_table(d.eval) << runtime::run_summary(d.run) << "\n";
+  cfg.filter.gps.noise_scale_max = 1.0;
+  const Drive off = run_drive(sim, cfg, 70.0, in);
+  std::cout << "noise scale off:\n" << post::format_table(off.eval) << runtime::run_summary(off.run) << "\n";
+  // Measured (seed 1): IMU white noise by 5.0, 34 of 2566 position fixes
+  // rejected against 62 with the factor off, and north, east and pitch
+  // error/sigma RMS 6.1, 7.7 and 49 against 8.5, 11.0 and 73: better, not
+  // yet consistent (the factor is still rising at the end of the drive).
+  EXPECT_GT(d.run.counters.imu_noise_scale, 3.0);
+  EXPECT_EQ(d.run.counters.gps_resets, 0);
+  EXPECT_LT(rejected_share(d), 0.75 * rejected_share(off));
+  for (int i : {0, 1, 7}) {  // north, east, pitch
+    EXPECT_LT(d.eval.stats[i].normalised_rms, 0.85 * off.eval.stats[i].normalised_rms)
+        << post::error_component_names()[i];
+  }
 }
 
 // Pitch and yaw (rad) of the vehicle's forward axis in IMU axes: the first

@@ -119,13 +119,14 @@ TEST(RealWalk, TracksTheRtkSolutionWithEveryFix) {
   const std::int64_t rejected = c.rejected[static_cast<int>(MeasType::GpsPos)];
   const std::int64_t fused = c.fused[static_cast<int>(MeasType::GpsPos)];
   std::printf("all fixes: %d RTK-fixed epochs, horizontal RMS %.4f m, max %.4f m; gps_pos %lld fused, %lld "
-              "rejected; %lld resets, %lld inflations, sigma scale %.2f\n",
+              "rejected; %lld resets, %lld inflations, sigma scale %.2f, IMU noise scale %.2f\n",
               n, rms, worst, static_cast<long long>(fused), static_cast<long long>(rejected),
-              static_cast<long long>(c.gps_resets), static_cast<long long>(c.gps_inflations), c.gps_sigma_scale);
+              static_cast<long long>(c.gps_resets), static_cast<long long>(c.gps_inflations), c.gps_sigma_scale,
+              c.imu_noise_scale);
   EXPECT_GT(n, 250);
   EXPECT_LT(rms, 1.0);
   EXPECT_LT(worst, 5.0);
-  EXPECT_LE(rejected, (fused + rejected) * 22 / 100);
+  EXPECT_LE(rejected, (fused + rejected) * 15 / 100);
   EXPECT_EQ(c.gps_resets, 0) << "a run of rejections inflates the covariance; a reset is the last resort";
 }
 
@@ -159,7 +160,7 @@ TEST(RealWalk, BridgesTenSecondGnssOutages) {
   EXPECT_LT(mean_max, 40.0);
   // navd is overconfident on this walk (docs/real_data.md): the bound is
   // today's figure with a margin, not the target of 3.
-  EXPECT_LT(worst_ratio, 25.0);
+  EXPECT_LT(worst_ratio, 15.0);
 }
 
 }  // namespace
