@@ -125,11 +125,11 @@ void visit_schema(V& v, Config& c) {
   v.number("sigma_scale_max", gps.sigma_scale_max, kSI, Range::Positive,
            "largest factor on the receiver's sigmas from the innovations");
   v.number("sigma_scale_max_rtk", gps.sigma_scale_max_rtk, kSI, Range::Positive,
-           "the same over a window of RTK-fixed fixes only");
+           "the same over a window of RTK (fixed or float) fixes only");
   v.number("noise_scale_max", gps.noise_scale_max, kSI, Range::Positive,
            "largest factor on the IMU's white-noise sigmas for the innovations' excess the receiver's may not take (1: never)");
   v.integer("inflate_after_rejections", gps.inflate_after_rejections, 0, 100000,
-            "consecutive rejected fixes that inflate the position and velocity covariance (0: never)");
+            "consecutive rejected fixes that inflate the position, velocity and attitude covariance (0: never)");
 
   auto& mag = c.filter.mag;
   v.section("mag", "magnetometer");

@@ -43,6 +43,8 @@ inline bool plausible_temperature(const Eigen::Vector3d& T_C) {
 /// A position on the ellipsoid's coordinates (longitude up to +-2 pi: some
 /// formats count it from 0 to 360 deg) at a plausible height, and a
 /// plausible velocity when the fix has one. Sigmas are checked by the filter.
+/// Non-finite coordinates fail the comparisons, so this refuses them too
+/// (Navigator::push_gps relies on it).
 inline bool plausible_gps(const GpsSample& g) {
   const bool pos = std::fabs(g.lat_rad) <= 0.5 * M_PI && std::fabs(g.lon_rad) <= 2.0 * M_PI &&
                    g.h_m >= kMinPlausibleHeight_m && g.h_m <= kMaxPlausibleHeight_m;

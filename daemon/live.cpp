@@ -145,12 +145,11 @@ int run_live(const NavdConfig& cfg_in, const std::string& config_path) {
       {make_mag_device(cfg, decoders.mag(), sink, recorder_of(2)), "navd-mag", &th.mag, drv::Source::Mag}};
   std::vector<std::unique_ptr<SensorThread>> threads;
   std::vector<SensorView> views;
-  std::vector<std::string> names;
   for (Sensor& s : sensors) {
     if (!s.device) continue;
-    names.push_back(s.device->name());
+    const std::string name = s.device->name();
     threads.push_back(std::make_unique<SensorThread>(std::move(s.device), s.thread_name, *s.settings));
-    views.push_back({names.back(), s.source, &threads.back()->health()});
+    views.push_back({name, s.source, &threads.back()->health()});
   }
   if (threads.empty()) throw std::runtime_error(config_path + ": no device has a link ([*.device] link)");
 
@@ -174,11 +173,12 @@ int run_live(const NavdConfig& cfg_in, const std::string& config_path) {
     if (sig == SIGHUP) reload(config_path, filter);
     SensorErrors e;
     if (filter.take_sensor_errors(e)) save_state(cfg, e);
+    const std::int64_t now_ns = drv::monotonic_ns();
     for (std::size_t i = 0; i < threads.size(); ++i)
-      if (const bool s = stalled(threads[i]->health(), drv::monotonic_ns()); s != told_stalled[i]) {
+      if (const bool s = stalled(threads[i]->health(), now_ns); s != told_stalled[i]) {
         told_stalled[i] = s;
         log(s ? Priority::Error : Priority::Notice,
-            names[i] + (s ? ": the driver thread has not come back from the device for over " +
+            threads[i]->device().name() + (s ? ": the driver thread has not come back from the device for over " +
                                 std::to_string(kDriverStall_ns / 1'000'000'000) +
                                 " s (stalled); its stream is stale, the other sensors go on"
                           : ": the driver thread runs again"));

@@ -129,19 +129,14 @@ void Aligner::correlate_with_time_offset(const Eigen::Vector3d& v_e, const Eigen
   // first fixes correct the offset instead of the velocity (a 0.2 s offset
   // while accelerating at 2 m/s^2 is 0.4 m/s, four times the alignment's
   // velocity sigma).
-  const int ip = L_.at(Block::Pos), iv = L_.at(Block::Vel), it = L_.at(Block::GpsTimeOffset);
+  // Pos and Vel are packed side by side (filter/state_layout.h).
+  const int ip = L_.at(Block::Pos), it = L_.at(Block::GpsTimeOffset);
   const double s2 = P(it, it);
   Eigen::Matrix<double, 6, 1> J;
   J << -v_e, -a_e;
-  const Eigen::Matrix<double, 6, 6> add = J * J.transpose() * s2;
-  P.block<3, 3>(ip, ip) += add.topLeftCorner<3, 3>();
-  P.block<3, 3>(iv, iv) += add.bottomRightCorner<3, 3>();
-  P.block<3, 3>(ip, iv) += add.topRightCorner<3, 3>();
-  P.block<3, 3>(iv, ip) += add.bottomLeftCorner<3, 3>();
-  P.block<3, 1>(ip, it) = J.head<3>() * s2;
-  P.block<3, 1>(iv, it) = J.tail<3>() * s2;
-  P.block<1, 3>(it, ip) = J.head<3>().transpose() * s2;
-  P.block<1, 3>(it, iv) = J.tail<3>().transpose() * s2;
+  P.block<6, 6>(ip, ip) += J * J.transpose() * s2;
+  P.block<6, 1>(ip, it) = J * s2;
+  P.block<1, 6>(it, ip) = (J * s2).transpose();
 }
 
 bool Aligner::align(std::int64_t t_ns, FilterState& x, StateMatrix& P) {

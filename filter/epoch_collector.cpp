@@ -74,7 +74,7 @@ ImuSample EpochCollector::centred_mean(const ImuSample& s, const DelayLine& dela
     ++n;
   };
   for (std::size_t i = 0; i < past_.size(); ++i)
-    if (past_[i].t_ns >= s.t_ns - half_ns) add(past_[i]);
+    if (past_[i].t_ns >= s.t_ns - half_ns) add(as_rate(past_[i], period_s));
   for (std::size_t i = 0; i < delay.imu.size() && delay.imu[i].t_ns <= s.t_ns + half_ns; ++i)
     add(as_rate(delay.imu[i], period_s));
   m.w_ib_b_radps /= n;
@@ -83,7 +83,7 @@ ImuSample EpochCollector::centred_mean(const ImuSample& s, const DelayLine& dela
 }
 
 int EpochCollector::collect(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates) {
-  past_.push(as_rate(s, 1.0 / cfg_.imu.rate_hz));
+  past_.push(s);
   int k = collect_gps(s, ctx, models, gates);
   k += collect_mag(s, ctx, models + k, gates + k);
   k += collect_constraints(s, ctx, models + k, gates + k);

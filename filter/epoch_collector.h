@@ -36,7 +36,7 @@ class EpochCollector {
     StaticDetector& statics;       // told the GPS speed
     earth::GravityCache& gravity;  // the delayed track's
     NavCounters& counters;         // late GPS, magnetometer gates
-    std::int64_t previous_t_ns;    // the epoch before this one: a fix at or before it is late
+    std::int64_t previous_t_ns;    // the epoch before this one: a fix due at it or before is late
   };
 
   /// The models due at delayed IMU sample s, written to models and gates
@@ -83,7 +83,7 @@ class EpochCollector {
   Eigen::Vector3d ref_r_e_m_ = Eigen::Vector3d::Constant(1e30), ref_B_e_ = Eigen::Vector3d::Zero(),
                   ref_B_n_ = Eigen::Vector3d::Zero();
   bool gps_in_epoch_ = false;
-  RingBuffer<ImuSample> past_;  // the last samples as rates, s included, for centred_mean
+  RingBuffer<ImuSample> past_;  // the last raw samples, s included, for centred_mean
   GpsSample epoch_gps_;
   double gps_variance_scale_ = 1.0;
   double gps_velocity_variance_scale_ = 1.0;

@@ -110,7 +110,7 @@ struct GpsConfig {
   // after a run of rejections (filter/gps_consistency.h).
   int consistency_window = 50;
   double sigma_scale_max = 10.0;
-  double sigma_scale_max_rtk = 3.0;  // over a window of RTK-fixed fixes only
+  double sigma_scale_max_rtk = 3.0;  // over a window of RTK (fixed or float) fixes only
   double noise_scale_max = 30.0;     // on the IMU's white-noise sigmas, for the excess beyond the receiver's
   int inflate_after_rejections = 3;
 };

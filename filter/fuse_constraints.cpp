@@ -25,7 +25,8 @@ void ZaruModel::evaluate(const FilterState& x, int row, MeasVector& r, JacobianM
 
 void NhcModel::evaluate(const FilterState& x, int row, MeasVector& r, JacobianMatrix& H) const {
   const Eigen::Vector3d a(0.0, x.mount_py_rad.x(), x.mount_py_rad.y());
-  const Eigen::Matrix3d C_b_v = C_b_v_ * rot_exp(a);
+  const Eigen::Matrix3d E_a = rot_exp(a);
+  const Eigen::Matrix3d C_b_v = C_b_v_ * E_a;
   const Eigen::Matrix3d C_e_v = C_b_v * x.nav.q_b_e.conjugate().toRotationMatrix();
   const Eigen::Matrix<double, 2, 3> E_C = C_e_v.bottomRows<2>();
   r.segment<2>(row) = -E_C * x.nav.v_e_mps;
@@ -35,7 +36,7 @@ void NhcModel::evaluate(const FilterState& x, int row, MeasVector& r, JacobianMa
   // Exp(a + da) = Exp(J_l(a) da) Exp(a): v_v moves by
   // -C_b_v_config [Exp(a) v_b]x J_l(a) da; pitch and yaw are a's y and z.
   const Eigen::Vector3d v_b = x.nav.q_b_e.conjugate() * x.nav.v_e_mps;
-  const Eigen::Matrix3d dv_da = -C_b_v_ * skew(rot_exp(a) * v_b) * so3_left_jacobian(a);
+  const Eigen::Matrix3d dv_da = -C_b_v_ * skew(E_a * v_b) * so3_left_jacobian(a);
   H.block<2, 2>(row, L_.at(Block::Mount)) = dv_da.bottomRightCorner<2, 2>();
 }
 

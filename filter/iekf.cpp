@@ -36,12 +36,6 @@ int IteratedUpdate::evaluate(const FilterState& x, const MeasurementModel* const
   return m;
 }
 
-void IteratedUpdate::set_consider(Block b, bool on) {
-  consider_[static_cast<int>(b)] = on;
-  any_consider_ = false;
-  for (bool c : consider_) any_consider_ |= c;
-}
-
 UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const MeasurementModel* const* models,
                                    int count, const double* gate) const {
   UpdateStats st;
@@ -120,10 +114,9 @@ UpdateStats IteratedUpdate::update(FilterState& x, StateMatrix& P, const Measure
       return st;
     }
     K = llt.solve(PHt.transpose()).transpose();
-    if (any_consider_)
-      for (int b = 0; b < kBlockCount; ++b)
-        if (consider_[b] && L_.has(static_cast<Block>(b)))
-          K.middleRows(L_.at(static_cast<Block>(b)), block_size(static_cast<Block>(b))).setZero();
+    for (int b = 0; b < kBlockCount; ++b)
+      if (consider_[b] && L_.has(static_cast<Block>(b)))
+        K.middleRows(L_.at(static_cast<Block>(b)), block_size(static_cast<Block>(b))).setZero();
     const StateVector d_next = K * nu;
     if (!d_next.allFinite()) {
       st.numerical_fault = true;

@@ -61,7 +61,7 @@ class IteratedUpdate {
   /// innovation covariance and its correlations are updated, but its value
   /// and variance are not (the gain's rows are zero; the Joseph form holds
   /// for any gain). For states the motion does not yet make observable.
-  void set_consider(Block b, bool on);
+  void set_consider(Block b, bool on) { consider_[static_cast<int>(b)] = on; }
 
  private:
   int evaluate(const FilterState& x, const MeasurementModel* const* models, int count, const bool* use,
@@ -69,7 +69,6 @@ class IteratedUpdate {
 
   StateLayout L_;
   std::array<bool, kBlockCount> consider_{};
-  bool any_consider_ = false;
   int max_iterations_;
   double tol_;
 };

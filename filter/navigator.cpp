@@ -159,14 +159,20 @@ void Navigator::push_gps(const GpsSample& g) {
     return;
   }
   if (g.flags.stale) ++counters_.gps_stale;
-  // A fix not after the previous one (a duplicate, or out of order) would
-  // meet it in one epoch, where only one of them is fused: the first stays.
-  if ((aligned_ && g.t_ns < x_.nav.t_ns - half_period_ns_) || g.t_ns <= last_gps_in_ns_) {
+  if (!in_order(g.t_ns, last_gps_in_ns_)) {
     ++counters_.gps_late;
     return;
   }
-  last_gps_in_ns_ = g.t_ns;
   if (!delay_.gps.push(g)) ++counters_.gps_dropped;
+}
+
+bool Navigator::in_order(std::int64_t t_ns, std::int64_t& last_in_ns) const {
+  // A sample not after the previous one of its sensor (a duplicate, or out
+  // of order) would meet it in one epoch, where only one of them is fused:
+  // the first stays.
+  if ((aligned_ && t_ns < x_.nav.t_ns - half_period_ns_) || t_ns <= last_in_ns) return false;
+  last_in_ns = t_ns;
+  return true;
 }
 
 void Navigator::push_mag(const MagSample& m) {
@@ -180,11 +186,10 @@ void Navigator::push_mag(const MagSample& m) {
     return;
   }
   if (m.flags.stale) ++counters_.mag_stale;
-  if ((aligned_ && m.t_ns < x_.nav.t_ns - half_period_ns_) || m.t_ns <= last_mag_in_ns_) {
+  if (!in_order(m.t_ns, last_mag_in_ns_)) {
     ++counters_.mag_late;
     return;
   }
-  last_mag_in_ns_ = m.t_ns;
   if (!delay_.mag.push(m)) ++counters_.mag_dropped;
 }
 
@@ -207,7 +212,6 @@ void Navigator::process_delayed(const ImuSample& s) {
     if (aligner_.align(s.t_ns, x_, P_)) {
       apply_initial_sensor_errors();
       aligned_ = true;
-      turned_rad_ = 0.0;
       corrected_ = true;
       prev_ = s;
       last_gps_ok_ns_ = s.t_ns;

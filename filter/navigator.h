@@ -99,6 +99,9 @@ class Navigator {
 
  private:
   void accept_imu(const ImuSample& s);  // a plausible sample, after the previous one
+  // False (late) when due before the delayed state or not after the last one
+  // taken of its sensor (last_in_ns, advanced when true).
+  bool in_order(std::int64_t t_ns, std::int64_t& last_in_ns) const;
   void process_delayed(const ImuSample& s);
   void predict(const ImuSample& s);
   void linearize_next(const ImuSample& s);

@@ -70,10 +70,8 @@ void CovariancePropagator::linearize(Step& s, const StateMatrix& P, const Filter
 
 StateVector CovariancePropagator::process_noise(double dt) const {
   StateVector q = q_psd_ * dt;
-  if (white_scale_ != 1.0) {
-    if (L_.has(Block::Vel)) q.segment<3>(L_.at(Block::Vel)) *= white_scale_;
-    if (L_.has(Block::Att)) q.segment<3>(L_.at(Block::Att)) *= white_scale_;
-  }
+  // Vel and Att are always on and side by side (filter/state_layout.h).
+  if (white_scale_ != 1.0) q.segment<6>(L_.at(Block::Vel)) *= white_scale_;
   if (!gauss_markov_) return q;
   for (int i = 0; i < L_.n(); ++i)
     if (tau_inv_(i) > 0.0) q(i) += gm_var_(i) * (1.0 - std::exp(-2.0 * dt * tau_inv_(i)));

@@ -56,8 +56,8 @@ struct NavCounters {
   std::int64_t imu_coasted = 0;     // intervals over imu.max_gap_s, coasted over
   std::int64_t imu_overflow = 0;    // processed early: the delay line was full
   std::int64_t gps_received = 0;
-  std::int64_t gps_invalid = 0;     // non-finite or implausible values, or no fix
-  std::int64_t gps_late = 0;        // arrived after the delayed horizon passed it
+  std::int64_t gps_invalid = 0;     // non-finite or implausible values or sigmas, or no fix
+  std::int64_t gps_late = 0;        // after the delayed horizon, not after the previous fix, or superseded in its epoch
   std::int64_t gps_dropped = 0;     // queue overflow
   std::int64_t gps_resets = 0;      // reset to GPS after staying rejected
   std::int64_t gps_inflations = 0;  // covariance inflated after a run of rejections
@@ -67,7 +67,7 @@ struct NavCounters {
   std::int64_t gps_stale = 0;       // flagged stale (fused: the fix itself is whole)
   std::int64_t mag_received = 0;
   std::int64_t mag_invalid = 0;     // non-finite or implausible field
-  std::int64_t mag_late = 0;
+  std::int64_t mag_late = 0;        // after the delayed horizon, or not after the previous reading
   std::int64_t mag_dropped = 0;
   std::int64_t mag_saturated = 0;   // flagged saturated: not fused
   std::int64_t mag_stale = 0;       // flagged stale (fused)

@@ -42,14 +42,6 @@ std::size_t index_at(const std::vector<T>& v, double t_s) {
   return i;
 }
 
-runtime::RunInputs inputs_of(const sim::Simulation& sim) {
-  runtime::RunInputs in;
-  in.imu = sim.imu;
-  in.gps = sim.gps;
-  in.mag = sim.mag;
-  return in;
-}
-
 Drive run(const sim::Simulation& sim, const NavdConfig& cfg, const runtime::RunInputs& in) {
   return run_inputs(in, cfg, sim::truth_table(sim.truth), 0.0);
 }
@@ -105,8 +97,8 @@ struct Case {
 
 void expect_handled(const sim::Simulation& sim, const NavdConfig& cfg, const Case& c) {
   SCOPED_TRACE(c.name);
-  const Drive clean = run(sim, cfg, inputs_of(sim));
-  runtime::RunInputs in = inputs_of(sim);
+  const Drive clean = run(sim, cfg, sim::run_inputs_of(sim));
+  runtime::RunInputs in = sim::run_inputs_of(sim);
   c.inject(in);
   const Drive faulty = run(sim, cfg, in);
 

@@ -27,13 +27,15 @@ sim::Simulation urban_car(std::uint64_t seed) {
   return sim::simulate(sc, seed);
 }
 
-Drive drive_urban(const sim::Simulation& sim) {
+Drive drive_urban(const sim::Simulation& sim, const NavdConfig& cfg) {
   DriveInputs in;
   in.mag = false;
-  Drive d = run_drive(sim, sim.config, 70.0, in);
+  Drive d = run_drive(sim, cfg, 70.0, in);
   std::cout << post::format_table(d.eval) << runtime::run_summary(d.run) << "\n";
   return d;
 }
+
+Drive drive_urban(const sim::Simulation& sim) { return drive_urban(sim, sim.config); }
 
 TEST(RoughCar, UrbanDriveKeepsTheReceiversHonestFixesWithoutAReset) {
   const sim::Simulation sim = urban_car(1);
@@ -64,17 +66,14 @@ TEST(RoughCar, UrbanDriveWithDatasheetNoiseTakesTheVibrationFromTheInnovations) 
   NavdConfig cfg = sim.config;
   cfg.filter.imu.gyro_arw_rad_per_sqrts = 0.3 * kDegToRad / 60.0;
   cfg.filter.imu.accel_vrw_mps_per_sqrts = 0.06 / 60.0;
-  DriveInputs in;
-  in.mag = false;
   const int pos = static_cast<int>(MeasType::GpsPos);
   const auto rejected_share = [&](const Drive& d) {
     return share(d.run.counters.rejected[pos], d.run.counters.fused[pos]);
   };
-  const Drive d = run_drive(sim, cfg, 70.0, in);
-  std::cout << post::format_table(d.eval) << runtime::run_summary(d.run) << "\n";
+  const Drive d = drive_urban(sim, cfg);
   cfg.filter.gps.noise_scale_max = 1.0;
-  const Drive off = run_drive(sim, cfg, 70.0, in);
-  std::cout << "noise scale off:\n" << post::format_table(off.eval) << runtime::run_summary(off.run) << "\n";
+  std::cout << "noise scale off:\n";
+  const Drive off = drive_urban(sim, cfg);
   // Measured (seed 1): IMU white noise by 5.0, 34 of 2566 position fixes
   // rejected against 62 with the factor off, and north, east and pitch
   // error/sigma RMS 6.1, 7.7 and 49 against 8.5, 11.0 and 73: better, not

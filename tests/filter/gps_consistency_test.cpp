@@ -44,18 +44,18 @@ TEST(GpsConsistency, OverconfidentReceiverIsScaledByItsInnovations) {
 
 // Innovations `excess` times too large in variance, as a filter whose S
 // grows with both factors sees them, for `n` fixes of one fix class.
-void feed(GpsConsistency& c, double excess, bool rtk_fixed, int n, std::mt19937& rng) {
+void feed(GpsConsistency& c, double excess, bool rtk, int n, std::mt19937& rng) {
   std::chi_squared_distribution<double> chi(3.0);
   for (int i = 0; i < n; ++i) {
     const double x = excess * chi(rng) / (c.variance_scale() * c.noise_scale());
-    c.observe(x, 3, kGate, x <= kGate, rtk_fixed);
+    c.observe(x, 3, kGate, x <= kGate, rtk);
   }
 }
 
-// An RTK-fixed receiver is not a metre off: over RTK-fixed windows its
-// sigmas take at most sigma_scale_max_rtk, and what the innovations show
-// beyond it goes to the IMU's white noise (the motion the model misses),
-// up to noise_scale_max. Other fixes take up to sigma_scale_max first.
+// An RTK receiver is not a metre off: over windows of RTK (fixed or float)
+// fixes its sigmas take at most sigma_scale_max_rtk, and what the
+// innovations show beyond it goes to the IMU's white noise (the motion the
+// model misses), up to noise_scale_max. Other fixes take up to sigma_scale_max first.
 TEST(GpsConsistency, ExcessBeyondTheReceiversCapGoesToTheImuNoise) {
   std::mt19937 rng(11);
   GpsConsistency rtk(GpsConsistencyConfig{});

@@ -98,8 +98,9 @@ TEST(Study, ReproducesThePapersOrdering) {
 }
 
 // With navtool cal's own fit (tilt and turn tables of the recorded card), at
-// rest, where every position of the tilt table has |f| = g as the fit did:
-// the calibration still beats none, and the bias states hold less.
+// rest: the off-line cases decode with cal-imu/calibration.toml, not the
+// recording's own file, and must still beat no calibration, with the bias
+// states holding less.
 TEST(Study, NavtoolCalFitBeatsNoCalibrationAtRest) {
   const TempDir dir;
   study::StudyOptions o;

@@ -11,6 +11,11 @@ namespace {
 
 constexpr const char* kAxisNames[3] = {"x", "y", "z"};
 
+// How a report names axis i of sensor s, before what it says of it.
+std::string axis_label(Sensor s, int i) {
+  return std::string(s == Sensor::Accel ? "accelerometer " : "gyro ") + kAxisNames[i] + ": ";
+}
+
 // Dropped first when the positions cannot separate them: the cross products
 // and the highest powers, whose effect the others absorb on the table.
 std::vector<int> drop_order(Sensor s) {
@@ -68,8 +73,7 @@ std::array<AxisResult, 3> fit_axes(const std::vector<Position>& pos, Sensor s) {
   for (int i = 0; i < 3; ++i) {
     Eigen::VectorXd y(static_cast<Eigen::Index>(pos.size()));
     for (std::size_t r = 0; r < pos.size(); ++r) y(static_cast<Eigen::Index>(r)) = pos[r].truth(i);
-    const std::string what =
-        std::string(s == Sensor::Accel ? "accelerometer " : "gyro ") + kAxisNames[i] + ": ";
+    const std::string what = axis_label(s, i);
     try {
       Eigen::MatrixXd noise;
       const Eigen::MatrixXd A = design(pos, i, terms, &noise);
@@ -164,11 +168,8 @@ InertialResult fit_inertial(std::vector<Position> positions, Sensor sensor) {
   for (int i = 0; i < 3; ++i) {
     const std::string fixed = fixed_names(r.axes[i].paper, names);
     if (!fixed.empty())
-      r.messages.push_back(std::string(sensor == Sensor::Accel ? "accelerometer " : "gyro ") + kAxisNames[i] +
-                           ": " + fixed + " not identifiable from these positions: fixed at 0");
-    for (const std::string& note : r.axes[i].paper.notes)
-      r.messages.push_back(std::string(sensor == Sensor::Accel ? "accelerometer " : "gyro ") + kAxisNames[i] +
-                           ": " + note);
+      r.messages.push_back(axis_label(sensor, i) + fixed + " not identifiable from these positions: fixed at 0");
+    for (const std::string& note : r.axes[i].paper.notes) r.messages.push_back(axis_label(sensor, i) + note);
   }
   r.positions = std::move(positions);
   return r;

@@ -42,9 +42,9 @@ constexpr double kWeakAmplification = 30.0;
 constexpr double kWeakShare = 0.25;
 
 struct LinearFit {
-  Eigen::VectorXd c;           // every coefficient; the unidentifiable ones are 0
+  Eigen::VectorXd c;           // every coefficient; those not fitted (below) are 0
   Eigen::MatrixXd covariance;  // of c; fixed coefficients: 0, or their consider prior (weak directions)
-  std::vector<bool> fitted;    // false: fixed at zero (not identifiable)
+  std::vector<bool> fitted;    // false: fixed at zero (not identifiable, or held on a weak direction: see notes)
   std::vector<std::string> notes;  // per held weak direction: which term, why, with which prior
   Eigen::VectorXd residual;    // y - A c, per row
   double sigma = 0.0;          // sqrt(SSR / (rows - fitted coefficients))
