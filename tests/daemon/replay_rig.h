@@ -121,6 +121,15 @@ class ReplayRig {
     const std::string d = status.receive(2000);
     return d.empty() ? json() : json::parse(d);
   }
+  /// Whether navd's journal holds `text` within `seconds` (the main thread
+  /// tells its news on a 1 s wake, after STATUS may already show it).
+  bool wait_for_log(const std::string& text, double seconds) const {
+    for (const auto end = Clock::now() + std::chrono::duration<double>(seconds);;) {
+      if (read_file(log()).find(text) != std::string::npos) return true;
+      if (Clock::now() >= end) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
   void drain_nav() {
     while (!nav.receive(0).empty()) {
     }

@@ -86,7 +86,9 @@ TEST(NavdDriverStall, AStalledDriverThreadIsReportedAndTheOtherSensorsAndThePing
   {
     ThreadStall stall(mag);
     const std::size_t at_stall = notify.count(kPing);
-    sleep_s(2.8);  // past the 2 s after which a driver thread is stalled
+    // Past the 2 s after which a driver thread is stalled, and by more than
+    // the main thread's 1 s wake that tells the journal.
+    sleep_s(3.5);
     during = rig.next_status();
     pings_during = notify.count(kPing) - at_stall;
   }
@@ -115,12 +117,15 @@ TEST(NavdDriverStall, AStalledDriverThreadIsReportedAndTheOtherSensorsAndThePing
     recovered = !s.is_null() && s["sensors"][2]["stalled"] == false && s["sensors"][2]["stale"] == false;
   }
   EXPECT_TRUE(recovered);
+  // The journal's news comes on the main thread's 1 s wake, which may follow
+  // the STATUS that cleared the flags: wait for it, then stop.
+  EXPECT_TRUE(rig.wait_for_log("<5>navd: " + mag_name + ": the driver thread runs again", 3.0))
+      << read_file(rig.log());
   EXPECT_EQ(stop(rig.navd()), 0);
   const std::string log = read_file(rig.log());
   EXPECT_NE(log.find("<3>navd: " + mag_name + ": the driver thread has not come back from the device for over 2 s"),
             std::string::npos)
       << log;
-  EXPECT_NE(log.find("<5>navd: " + mag_name + ": the driver thread runs again"), std::string::npos) << log;
 }
 
 }  // namespace
