@@ -23,9 +23,16 @@ struct OutputConfig {
   UdpOutputConfig udp;      // [output.udp]
 };
 
+/// What reprocessing a whole recording (navtool run, navd --replay) may
+/// take from the recording itself before the filter runs.
+struct ReprocessConfig {
+  bool time_offset_search = true;  // with the gps_time_offset state on: start it from the recording's offset
+};
+
 struct NavdConfig {
   FilterConfig filter;
   OutputConfig output;
+  ReprocessConfig reprocess;
   DevicesConfig devices;
   DaemonConfig daemon;  // navd's threads, recording, state file, log
   std::string source;  // the file (or name) the config was read from; empty for defaults

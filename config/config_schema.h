@@ -105,6 +105,8 @@ void visit_schema(V& v, Config& c) {
            "a fix stamped t is valid at IMU time t + this: the time-offset state's start, or a fixed correction");
   v.number("time_offset_sigma_s", gps.time_offset_sigma_s, kSI, Range::NonNegative,
            "initial sigma of the time-offset state");
+  v.flag("time_offset_search", c.reprocess.time_offset_search,
+         "reprocessing a recording with the gps_time_offset state on: start it from the offset the recording shows");
   v.flag("fuse_velocity", gps.fuse_velocity, "fuse GPS velocity with position");
   v.number("gate_probability", gps.gate_probability, kSI, Range::Probability,
            "chi-square gate on the innovations");

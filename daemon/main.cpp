@@ -11,6 +11,7 @@
 #include "daemon/solution_writer.h"
 #include "runtime/magnetic_setup.h"
 #include "runtime/solution_csv.h"
+#include "runtime/time_offset.h"
 
 namespace navd::daemon {
 namespace {
@@ -28,7 +29,7 @@ int replay(const DaemonOptions& o) {
   NavdConfig cfg = load_config(o.config);
   const runtime::LogInputs log = runtime::read_log_inputs(cfg, o.replay);
   cfg = runtime::config_for_decoded(cfg, log.calibration);
-  std::cerr << log.summary;
+  std::cerr << log.summary << runtime::start_time_offset_from_recording(cfg, log.inputs);
   for (const std::string& w : log.warnings) std::cerr << "navd: " << o.replay << ": " << w << "\n";
   std::unique_ptr<MagneticReference> ref;
   if (cfg.filter.mag.mode != MagMode::Off)

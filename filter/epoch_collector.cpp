@@ -1,5 +1,6 @@
 #include "filter/epoch_collector.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "filter/chi_square.h"
@@ -107,11 +108,21 @@ const Eigen::Vector3d& EpochCollector::reference_field_e(const Eigen::Vector3d& 
 
 int EpochCollector::collect_gps(const ImuSample& s, const Context& ctx, const MeasurementModel** models, double* gates) {
   gps_in_epoch_ = false;
-  while (!ctx.delay.gps.empty() && ctx.delay.gps.front().t_ns <= s.t_ns + half_period_ns_) {
+  // A fix is fused at the epoch of its time of validity on the IMU clock,
+  // its stamp plus the time offset, so that the model carries it over at
+  // most half a period: carried over the whole offset (0.2 s on a rough
+  // car), the velocity's arc in a turn and the lever arm's rotation are
+  // centimetres, and the time-offset state learnt them, pulled towards 0.
+  // A fix whose validity is already behind the horizon (an offset more
+  // negative than the horizon allows for) is fused at once, carried over the
+  // difference, unless its stamp is behind too.
+  const std::int64_t offset_ns = s_to_ns(ctx.x.gps_time_offset_s);
+  while (!ctx.delay.gps.empty() && ctx.delay.gps.front().t_ns + offset_ns <= s.t_ns + half_period_ns_) {
     // Late: it was due at an epoch already processed. A fix between two
     // samples further apart than a period (a missing sample, a halved
     // rate) is this epoch's, carried over its dt.
-    if (ctx.delay.gps.front().t_ns < ctx.previous_t_ns + half_period_ns_) {
+    const std::int64_t t_ns = ctx.delay.gps.front().t_ns;
+    if (std::max(t_ns, t_ns + offset_ns) < ctx.previous_t_ns + half_period_ns_) {
       ++ctx.counters.gps_late;
     } else {
       if (gps_in_epoch_) ++ctx.counters.gps_late;  // superseded by a newer fix in the same epoch
@@ -122,7 +133,7 @@ int EpochCollector::collect_gps(const ImuSample& s, const Context& ctx, const Me
   }
   if (!gps_in_epoch_) return 0;
   const GpsSample& g = epoch_gps_;
-  if (g.has_velocity) ctx.statics.set_gps_speed(g.v_n_mps.norm(), g.sigma_v_mps, g.t_ns);
+  if (g.has_velocity) ctx.statics.set_gps_speed(g.v_n_mps.norm(), g.sigma_v_mps, g.t_ns + offset_ns);
   const Eigen::Matrix3d C_n_e = earth::C_n_e(g.lat_rad, g.lon_rad);
   const double dt = ns_to_s(g.t_ns - s.t_ns);
   // The acceleration carries the velocity to the time of validity.

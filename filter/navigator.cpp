@@ -1,5 +1,6 @@
 #include "filter/navigator.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,10 @@ constexpr double kGapPeriods = 1.5;
 // without an accepted GPS fix for this long it is coasting.
 constexpr std::int64_t kDegradedAfterFault_ns = 5'000'000'000;
 constexpr std::int64_t kCoastingAfterGps_ns = 2'000'000'000;
+// A run of rejections inflates the attitude covariance only above this
+// speed (Navigator::inflate_nav): a walker's slowest pace, far above a
+// standing vehicle's filter speed.
+constexpr double kInflateAttitudeSpeed_mps = 0.5;
 
 }  // namespace
 
@@ -159,11 +164,17 @@ void Navigator::push_gps(const GpsSample& g) {
     return;
   }
   if (g.flags.stale) ++counters_.gps_stale;
-  if (!in_order(g.t_ns, last_gps_in_ns_)) {
+  // Late by its stamp and by its time of validity (EpochCollector), or out
+  // of order.
+  if (!in_order(std::max(g.t_ns, g.t_ns + gps_offset_ns()), last_gps_in_ns_)) {
     ++counters_.gps_late;
     return;
   }
   if (!delay_.gps.push(g)) ++counters_.gps_dropped;
+}
+
+std::int64_t Navigator::gps_offset_ns() const {
+  return s_to_ns(aligned_ ? x_.gps_time_offset_s : cfg_.gps.time_offset_s);
 }
 
 bool Navigator::in_order(std::int64_t t_ns, std::int64_t& last_in_ns) const {
@@ -197,10 +208,11 @@ void Navigator::process_delayed(const ImuSample& s) {
   // The static window must be contiguous samples.
   if (s.flags.stale) static_.reset();
   if (!aligned_) {
-    while (!delay_.gps.empty() && delay_.gps.front().t_ns <= s.t_ns + half_period_ns_) {
+    const std::int64_t offset_ns = gps_offset_ns();
+    while (!delay_.gps.empty() && delay_.gps.front().t_ns + offset_ns <= s.t_ns + half_period_ns_) {
       const GpsSample& g = delay_.gps.front();
       aligner_.add_gps(g);
-      if (g.has_velocity) static_.set_gps_speed(g.v_n_mps.norm(), g.sigma_v_mps, g.t_ns);
+      if (g.has_velocity) static_.set_gps_speed(g.v_n_mps.norm(), g.sigma_v_mps, g.t_ns + offset_ns);
       delay_.gps.pop();
     }
     add_static(s);
@@ -339,11 +351,17 @@ void Navigator::inflate_nav(double factor) {
   // D P D with D = sqrt(factor) on the position, velocity and attitude
   // rows: their variances grow by the factor, their correlations (with each
   // other and the sensor errors) are kept, and P stays positive definite.
-  // The attitude too: a run of rejections is most often a tilt or heading
-  // error shown up in a turn, and only an attitude with room to move lets
-  // the next fix correct it instead of bending the velocity.
+  // The attitude too while moving: a run of rejections is most often a tilt
+  // or heading error shown up in a turn, and only an attitude with room to
+  // move lets the next fix correct it instead of bending the velocity. Not
+  // standing (below kInflateAttitudeSpeed_mps), where a heading error moves
+  // the position only through the lever arm: an outlier after the inflation
+  // would turn the heading (seen: 170 deg at the end of a rough car drive,
+  // after a 2 m multipath jump).
   const double k = std::sqrt(factor);
+  const bool moving = x_.nav.v_e_mps.norm() > kInflateAttitudeSpeed_mps;
   for (int b : {L_.at(Block::Pos), L_.at(Block::Vel), L_.at(Block::Att)}) {
+    if (b == L_.at(Block::Att) && !moving) continue;
     P_.middleRows<3>(b) *= k;
     P_.middleCols<3>(b) *= k;
   }

@@ -102,6 +102,9 @@ class Navigator {
   // False (late) when due before the delayed state or not after the last one
   // taken of its sensor (last_in_ns, advanced when true).
   bool in_order(std::int64_t t_ns, std::int64_t& last_in_ns) const;
+  // A fix stamped t is valid at IMU time t plus this: the time-offset
+  // state's value, or before alignment its configured start.
+  std::int64_t gps_offset_ns() const;
   void process_delayed(const ImuSample& s);
   void predict(const ImuSample& s);
   void linearize_next(const ImuSample& s);

@@ -10,8 +10,10 @@
 #include <iostream>
 
 #include "filter/rotation.h"
+#include "runtime/time_offset.h"
 #include "tests/accuracy/drive.h"
 #include "tools/sim/scenario.h"
+#include "tools/sim/simulator.h"
 
 namespace navd::test {
 namespace {
@@ -87,6 +89,20 @@ TEST(RoughCar, UrbanDriveWithDatasheetNoiseTakesTheVibrationFromTheInnovations) 
   }
 }
 
+// The first solution row `seconds` into the drive (from the truth's speed
+// first above 1 m/s), or the last row.
+std::size_t row_into_the_drive(const sim::Simulation& sim, const io::NavTable& s, double seconds) {
+  double drive_s = 0.0;
+  for (const NavState& t : sim.truth)
+    if (t.v_e_mps.norm() > 1.0) {
+      drive_s = ns_to_s(t.t_ns);
+      break;
+    }
+  std::size_t i = 0;
+  while (i + 1 < s.rows() && s.t_s(i) < drive_s + seconds) ++i;
+  return i;
+}
+
 // Pitch and yaw (rad) of the vehicle's forward axis in IMU axes: the first
 // row of C_b_v, the direction the NHC holds the velocity to.
 Eigen::Vector2d forward_axis_py(const Eigen::Matrix3d& C_b_v) {
@@ -115,15 +131,7 @@ TEST(RoughCar, UrbanDriveLearnsTheMountingTimeOffsetAndLeverArm) {
   EXPECT_LT(std::abs(est.x() - truth.x()), 2.0 * kDegToRad) << "mount pitch " << est.x() * kRadToDeg
                                                             << " deg, true " << truth.x() * kRadToDeg;
 
-  // The time offset 60 s into the drive (the truth's speed first above 1 m/s).
-  double drive_s = 0.0;
-  for (const NavState& t : sim.truth)
-    if (t.v_e_mps.norm() > 1.0) {
-      drive_s = ns_to_s(t.t_ns);
-      break;
-    }
-  std::size_t i = 0;
-  while (i < last && s.t_s(i) < drive_s + 60.0) ++i;
+  const std::size_t i = row_into_the_drive(sim, s, 60.0);
   EXPECT_LT(std::abs(s.value(i, "gps_dt_s") - sim.drawn.imu_time_offset_s), 0.01)
       << "time offset " << s.value(i, "gps_dt_s") << " s at " << s.t_s(i) << " s, true " << sim.drawn.imu_time_offset_s;
 
@@ -134,6 +142,40 @@ TEST(RoughCar, UrbanDriveLearnsTheMountingTimeOffsetAndLeverArm) {
       << "lever arm " << lever.transpose() << ", true " << sim.drawn.lever_arm_imu_m.transpose() << ", config off by "
       << config_err.transpose();
   EXPECT_LT(std::abs(lever_err.z()), 0.25) << "lever arm z " << lever.z() << ", true " << sim.drawn.lever_arm_imu_m.z();
+  EXPECT_EQ(d.run.counters.gps_resets, 0);
+}
+
+// Seed 19 draws a -0.186 s offset (the IMU's clock ahead), with the
+// time-offset state's sigma at 0.1 s in the [config]. Reprocessing finds
+// it from the speed before the filter runs (runtime/time_offset.h; the
+// course, led by the lever arm and the sideslip, puts it 0.1 s off) and the
+// state starts there; each fix is fused at the epoch of its time of
+// validity. Before, with the state started at 0 and each fix carried over
+// the whole offset, the state was 92 ms off 60 s into the drive and 39 ms
+// at the end, with a 1 ms sigma.
+TEST(RoughCar, UrbanDriveFindsALargeTimeOffsetInTheRecordingAndHoldsIt) {
+  const sim::Simulation sim = urban_car(19);
+  const double truth_s = sim.drawn.imu_time_offset_s;
+  ASSERT_LT(truth_s, -0.15);
+  NavdConfig cfg = sim.config;
+  const runtime::RunInputs in = sim::run_inputs_of(sim);
+  const runtime::TimeOffsetEstimate e = runtime::estimate_time_offset(in.imu, in.gps);
+  ASSERT_TRUE(e.found);
+  EXPECT_TRUE(e.from_speed);
+  EXPECT_LT(std::abs(e.offset_s - truth_s), 0.015) << e.offset_s << " s, true " << truth_s;
+  EXPECT_GT(std::abs(e.course.offset_s - truth_s), 0.05) << "the course's " << e.course.offset_s;
+  std::cout << runtime::start_time_offset_from_recording(cfg, in);
+  EXPECT_EQ(cfg.filter.gps.time_offset_s, e.offset_s);
+
+  const Drive d = drive_urban(sim, cfg);
+  const io::NavTable& s = d.solution;
+  ASSERT_GT(s.rows(), 0u);
+  const std::size_t i = row_into_the_drive(sim, s, 60.0), last = s.rows() - 1;
+  // Measured: 2.7 ms off at 60 s of driving, 4.2 ms at the end.
+  EXPECT_LT(std::abs(s.value(i, "gps_dt_s") - truth_s), 0.015) << s.value(i, "gps_dt_s") << " s at " << s.t_s(i);
+  EXPECT_LT(std::abs(s.value(last, "gps_dt_s") - truth_s), 0.01) << s.value(last, "gps_dt_s") << " s at the end";
+  const int pos = static_cast<int>(MeasType::GpsPos);
+  EXPECT_LT(share(d.run.counters.rejected[pos], d.run.counters.fused[pos]), 0.02);
   EXPECT_EQ(d.run.counters.gps_resets, 0);
 }
 

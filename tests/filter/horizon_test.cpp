@@ -72,6 +72,49 @@ TEST(Horizon, GpsLaterThanTheHorizonIsCountedLateAndNotFused) {
   EXPECT_EQ(fused_gps(nav), 0);
 }
 
+// A receiver whose stamps are off its fixes' time of validity by a known
+// offset (gps.time_offset_s, the state off: a fixed correction): each fix
+// is fused at the epoch of its validity, carried over the same fraction of
+// a period, so the run is the one with honest stamps. Carried over the
+// whole offset instead, the velocity's arc in the van's turns and the lever
+// arm's rotation moved the estimate by millimetres to centimetres.
+TEST(Horizon, AFixIsFusedAtTheEpochOfItsTimeOfValidity) {
+  const sim::Simulation& s = van_150s();
+  const MagneticReference ref = runtime::magnetic_reference(s.config.filter);
+  Navigator honest(s.config.filter, &ref);
+  std::size_t g = 0, m = 0;
+  std::vector<Eigen::Vector3d> r_honest(s.imu.size(), Eigen::Vector3d::Zero());
+  std::vector<bool> aligned(s.imu.size(), false);
+  replay(honest, s, 0, s.imu.size(), g, m, [&](std::size_t k) {
+    r_honest[k] = honest.state().nav.r_e_m;
+    aligned[k] = honest.aligned();
+  });
+  // Stamped 0.1 s before their validity (valid at stamp + 0.1 s), and 40 ms
+  // after it (arriving no earlier than the stamp).
+  for (const double offset_s : {0.1, -0.04}) {
+    sim::Simulation shifted = s;
+    for (GpsSample& f : shifted.gps) {
+      f.t_ns -= s_to_ns(offset_s);
+      f.t_rx_ns = std::max(f.t_rx_ns, f.t_ns);
+    }
+    FilterConfig cfg = s.config.filter;
+    cfg.gps.time_offset_s = offset_s;
+    Navigator nav(cfg, &ref);
+    g = m = 0;
+    double worst_m = 0.0;
+    long compared = 0;
+    replay(nav, shifted, 0, shifted.imu.size(), g, m, [&](std::size_t k) {
+      if (!nav.aligned() || !aligned[k]) return;
+      ++compared;
+      worst_m = std::max(worst_m, (nav.state().nav.r_e_m - r_honest[k]).norm());
+    });
+    EXPECT_GT(compared, 20000) << offset_s;
+    EXPECT_LT(worst_m, 1e-6) << "offset " << offset_s << " s";
+    EXPECT_EQ(fused_gps(nav), fused_gps(honest)) << offset_s;
+    EXPECT_EQ(nav.counters().gps_late, honest.counters().gps_late) << offset_s;
+  }
+}
+
 TEST(Horizon, ZeroHorizonOutputIsTheDelayedEstimate) {
   const sim::Simulation& s = van_150s();
   FilterConfig cfg = s.config.filter;

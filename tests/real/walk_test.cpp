@@ -29,6 +29,7 @@ struct Fix {
   std::int64_t t_ns;
   Eigen::Vector3d r_e_m;
   Eigen::Vector3d sigma_n_m;
+  double gps_time_offset_s;  // the filter's: a fix stamped t is valid at IMU time t + this
 };
 
 struct Walk {
@@ -66,7 +67,9 @@ WalkRun run_walk(const Walk& w, const std::vector<std::pair<double, double>>& ou
   }
   WalkRun r;
   runtime::FeedSinks sinks;
-  sinks.solution = [&](const Solution& s) { r.solutions.push_back({s.t_ns, s.r_e_m, s.sigma_r_n_m}); };
+  sinks.solution = [&](const Solution& s) {
+    r.solutions.push_back({s.t_ns, s.r_e_m, s.sigma_r_n_m, s.estimate.gps_time_offset_s});
+  };
   r.result = runtime::run_inputs(w.cfg, nullptr, in, runtime::RunOptions{}, sinks);
   return r;
 }
@@ -75,12 +78,19 @@ WalkRun run_walk(const Walk& w, const std::vector<std::pair<double, double>>& ou
 // between the two solutions around it, and the solution's horizontal sigma;
 // false outside the solution's span.
 bool horizontal_error(const WalkRun& r, const GpsSample& ref, double& err, double& sigma) {
-  const auto it = std::lower_bound(r.solutions.begin(), r.solutions.end(), ref.t_ns,
-                                   [](const Fix& f, std::int64_t t) { return f.t_ns < t; });
+  const auto at = [&r](std::int64_t t_ns) {
+    return std::lower_bound(r.solutions.begin(), r.solutions.end(), t_ns,
+                            [](const Fix& f, std::int64_t t) { return f.t_ns < t; });
+  };
+  auto it = at(ref.t_ns);
+  if (it == r.solutions.begin() || it == r.solutions.end()) return false;
+  // The fix is valid at IMU time t + the offset the filter has for it.
+  const std::int64_t t_ns = ref.t_ns + s_to_ns(it->gps_time_offset_s);
+  it = at(t_ns);
   if (it == r.solutions.begin() || it == r.solutions.end()) return false;
   const Fix& a = *(it - 1);
   const Fix& b = *it;
-  const double u = static_cast<double>(ref.t_ns - a.t_ns) / static_cast<double>(b.t_ns - a.t_ns);
+  const double u = static_cast<double>(t_ns - a.t_ns) / static_cast<double>(b.t_ns - a.t_ns);
   const Eigen::Vector3d r_e = a.r_e_m + u * (b.r_e_m - a.r_e_m);
   // The .pos height is the receiver's MSL height (docs/real_data.md): compare
   // horizontally only.

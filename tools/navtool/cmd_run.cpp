@@ -19,7 +19,6 @@ struct RunArgs {
   InputArgs input;
   std::string out;
   double until_s = std::numeric_limits<double>::infinity();
-  bool estimate_time_offset = false;
 };
 
 void print_progress(double f) {
@@ -32,17 +31,7 @@ int run(const RunArgs& a) {
   LoadedRun loaded = load_run(a.input, "navtool run");
   NavdConfig& cfg = loaded.cfg;
   const runtime::RunInputs& in = loaded.in;
-  if (a.estimate_time_offset) {
-    const runtime::TimeOffsetEstimate e = runtime::estimate_time_offset(in.imu, in.gps);
-    if (e.found) {
-      std::fprintf(stderr, "time offset from the gyro and the GNSS course: %.4f s, sigma %.4f s (correlation %.2f, "
-                   "%d course rates); gps.time_offset_s set to it\n", e.offset_s, e.sigma_s, e.correlation, e.fixes);
-      cfg.filter.gps.time_offset_s = e.offset_s;
-    } else {
-      std::fprintf(stderr, "time offset: not found (%d course rates while moving, best correlation %.2f); "
-                   "gps.time_offset_s stays %.4f s\n", e.fixes, e.correlation, cfg.filter.gps.time_offset_s);
-    }
-  }
+  std::fputs(runtime::start_time_offset_from_recording(cfg, in).c_str(), stderr);
   const std::unique_ptr<MagneticReference> ref = magnetic_reference_for(cfg, in, "navtool run");
 
   const StateLayout layout(cfg.filter.states);
@@ -76,8 +65,6 @@ NAVTOOL_COMMAND([](CLI::App& app) {
   add_input_options(sub, a->input);
   sub->add_option("--out", a->out, "solution.csv to write")->required();
   sub->add_option("--until", a->until_s, "ignore inputs after this time (s)");
-  sub->add_flag("--estimate-time-offset", a->estimate_time_offset,
-                "estimate the GPS time offset from the gyro and the GNSS course first (docs/filter.md)");
   set_action(sub, [a] { return run(*a); });
 });
 
