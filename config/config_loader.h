@@ -26,7 +26,7 @@ struct OutputConfig {
 /// What reprocessing a whole recording (navtool run, navd --replay) may
 /// take from the recording itself before the filter runs.
 struct ReprocessConfig {
-  bool time_offset_search = true;  // with the gps_time_offset state on: start it from the recording's offset
+  bool time_offset_search = true;  // the recording's offset starts the gps_time_offset state, or corrects time_offset_s
 };
 
 struct NavdConfig {

@@ -106,7 +106,7 @@ void visit_schema(V& v, Config& c) {
   v.number("time_offset_sigma_s", gps.time_offset_sigma_s, kSI, Range::NonNegative,
            "initial sigma of the time-offset state");
   v.flag("time_offset_search", c.reprocess.time_offset_search,
-         "reprocessing a recording with the gps_time_offset state on: start it from the offset the recording shows");
+         "reprocessing a recording: the offset it shows starts the time-offset state, or corrects time_offset_s");
   v.flag("fuse_velocity", gps.fuse_velocity, "fuse GPS velocity with position");
   v.number("gate_probability", gps.gate_probability, kSI, Range::Probability,
            "chi-square gate on the innovations");

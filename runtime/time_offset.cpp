@@ -12,27 +12,21 @@ namespace {
 constexpr int kMinFixes = 20;
 constexpr double kMinCorrelation = 0.5;
 constexpr double kVerticalWindow_s = 1.0;
-// Carter's formula takes the rates' errors as independent; consecutive
-// rates share a fix, and a receiver's velocity is smoothed over several
-// fixes, so it is optimistic: on 20 rough simulated car drives the speed
-// channel's errors were 1.5 times its sigma (RMS).
-constexpr double kSigmaFactor = 2.0;
+// Without the time-offset state, the offset found replaces the configured
+// one only when this many sigma away (on navd's own van drives, whose offset
+// is 0, the speed's channel finds 1.7 to 3.5 ms with sigmas of 7 to 8 ms).
+constexpr double kSignificant = 3.0;
+// The search's step, and the grid its IMU integral is sampled on.
+constexpr double kGrid_s = 1e-3;
+// Steps either side of the peak that its parabola is fitted over.
+constexpr int kFitHalfWidth = 20;
 
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
-// Prefix sums of an IMU signal over the IMU times, so that the mean over any
-// interval is two look-ups.
+// The integral of an IMU signal over the IMU times (piecewise linear
+// between them), so that its mean over any interval is two look-ups.
 struct Integral {
   std::vector<double> t_s, cum;  // cum[i]: integral up to t_s[i]
-
-  double at(double t) const {
-    if (t <= t_s.front()) return cum.front();
-    if (t >= t_s.back()) return cum.back();
-    const std::size_t i = static_cast<std::size_t>(std::upper_bound(t_s.begin(), t_s.end(), t) - t_s.begin());
-    const double u = (t - t_s[i - 1]) / (t_s[i] - t_s[i - 1]);
-    return cum[i - 1] + u * (cum[i] - cum[i - 1]);
-  }
-  double mean(double a, double b) const { return (at(b) - at(a)) / (b - a); }
 };
 
 // The specific force of sample i as a rate (increments divided by their
@@ -83,34 +77,95 @@ TimeOffsetChannel search(const Integral& imu, const std::vector<Rate>& gnss, dou
   TimeOffsetChannel e;
   e.fixes = static_cast<int>(gnss.size());
   if (e.fixes < kMinFixes) return e;
-  const int steps = static_cast<int>(std::lround(max_offset_s * 1000.0));
-  std::vector<double> rho(2 * steps + 1, -1.0);
-  for (int k = -steps; k <= steps; ++k) {
-    const double tau = 1e-3 * k;
+  const int steps = static_cast<int>(std::lround(max_offset_s / kGrid_s));
+  // The IMU integral on a 1 ms grid, so that an interval shifted by k ms is
+  // its grid position plus k: two interpolations, no search.
+  const double t0 = imu.t_s.front();
+  const int cells = static_cast<int>((imu.t_s.back() - t0) / kGrid_s);
+  std::vector<double> grid(static_cast<std::size_t>(cells) + 1);
+  for (std::size_t k = 0, i = 1; k < grid.size(); ++k) {  // i: the first IMU time after the grid's
+    const double t = t0 + static_cast<double>(k) * kGrid_s;
+    while (i + 1 < imu.t_s.size() && imu.t_s[i] <= t) ++i;
+    const double u = std::clamp((t - imu.t_s[i - 1]) / (imu.t_s[i] - imu.t_s[i - 1]), 0.0, 1.0);
+    grid[k] = imu.cum[i - 1] + u * (imu.cum[i] - imu.cum[i - 1]);
+  }
+  struct At {
+    int k;
+    double u;
+  };
+  const auto at = [t0](double t) {
+    const double p = (t - t0) / kGrid_s;
+    const double k = std::floor(p);
+    return At{static_cast<int>(k), p - k};
+  };
+  const auto value = [&grid](At a, int shift) {
+    const std::size_t k = static_cast<std::size_t>(a.k + shift);
+    return grid[k] + a.u * (grid[k + 1] - grid[k]);
+  };
+  std::vector<std::pair<At, At>> ends;
+  ends.reserve(gnss.size());
+  for (const Rate& c : gnss) ends.push_back({at(c.a_s), at(c.b_s)});
+  // rho[k + steps] at tau = k ms, evaluated where needed: every 10 ms, then
+  // each ms around the best of those (the correlation of signals slower
+  // than 10 Hz is smooth at that scale). Unevaluated entries stay -2.
+  std::vector<double> rho(2 * steps + 1, -2.0);
+  const auto evaluate = [&](int k) {
+    double& r = rho[k + steps];
+    if (r > -2.0) return;
+    r = -1.0;
     double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
     int n = 0;
-    for (const Rate& c : gnss) {
-      if (c.a_s + tau < imu.t_s.front() || c.b_s + tau > imu.t_s.back()) continue;
-      const double x = imu.mean(c.a_s + tau, c.b_s + tau), z = c.rate;
+    for (std::size_t i = 0; i < gnss.size(); ++i) {
+      const auto& [a, b] = ends[i];
+      if (a.k + k < 0 || b.k + k + 1 > cells) continue;
+      const Rate& c = gnss[i];
+      const double x = (value(b, k) - value(a, k)) / (c.b_s - c.a_s), z = c.rate;
       sx += x, sy += z, sxx += x * x, syy += z * z, sxy += x * z;
       ++n;
     }
-    if (n < kMinFixes) continue;
+    if (n < kMinFixes) return;
     const double cov = sxy - sx * sy / n, vx = sxx - sx * sx / n, vy = syy - sy * sy / n;
-    if (vx > 0 && vy > 0) rho[k + steps] = cov / std::sqrt(vx * vy);
+    if (vx > 0 && vy > 0) r = cov / std::sqrt(vx * vy);
+  };
+  const auto argmax = [&rho, steps] {
+    return static_cast<int>(std::max_element(rho.begin(), rho.end()) - rho.begin()) - steps;
+  };
+  constexpr int kCoarse = 10;
+  for (int k = -steps; k < steps; k += kCoarse) evaluate(k);
+  evaluate(steps);
+  // Each ms within the fit's reach of the best so far, until the best
+  // stays (it moves by at most the fit's half width a pass).
+  int best = argmax();
+  for (int moved = 1; moved;) {
+    for (int k = std::max(-steps, best - kFitHalfWidth); k <= std::min(steps, best + kFitHalfWidth); ++k) evaluate(k);
+    const int now = argmax();
+    moved = now != best;
+    best = now;
   }
-  const int best = static_cast<int>(std::max_element(rho.begin(), rho.end()) - rho.begin());
-  e.correlation = rho[best];
-  if (e.correlation < kMinCorrelation || best == 0 || best == 2 * steps) return e;
-  // A parabola through the peak and its neighbours refines it below the 1 ms
-  // step; its curvature gives the sigma of a time-delay estimate,
-  // var = (1 - rho^2) / (N rho |rho''|) (Carter, "Coherence and time delay
-  // estimation", Proc. IEEE 75(2), 1987, in its large-N form).
-  const double r0 = rho[best - 1], r1 = rho[best], r2 = rho[best + 1];
-  const double curv = (r0 - 2 * r1 + r2) / 1e-6;  // per s^2
-  const double shift = 0.5 * (r0 - r2) / (r0 - 2 * r1 + r2);
-  e.offset_s = 1e-3 * (best - steps + shift);
-  e.sigma_s = curv < 0 ? kSigmaFactor * std::sqrt((1 - r1 * r1) / (e.fixes * r1 * -curv)) : max_offset_s;
+  e.correlation = rho[best + steps];
+  if (e.correlation < kMinCorrelation || best - kFitHalfWidth < -steps || best + kFitHalfWidth > steps) return e;
+  // A least-squares parabola over +-kFitHalfWidth ms about the best step
+  // refines the peak and gives its curvature rho'' (the neighbours alone
+  // see the kinks that IMU samples crossing the intervals' ends put into
+  // rho at the scale of an IMU period: an IMU and a receiver on one time
+  // grid gave a 10 times too small sigma), and from it the sigma of a
+  // time-delay estimate, var = (1 - rho^2) / (N rho |rho''|) (Carter,
+  // "Coherence and time delay estimation", Proc. IEEE 75(2), 1987, in its
+  // large-N form).
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d y = Eigen::Vector3d::Zero();
+  for (int j = -kFitHalfWidth; j <= kFitHalfWidth; ++j) {
+    const Eigen::Vector3d row(1.0, j, static_cast<double>(j) * j);
+    A += row * row.transpose();
+    y += row * rho[best + j + steps];
+  }
+  const Eigen::Vector3d c = A.ldlt().solve(y);
+  if (!(c.z() < 0.0)) return e;
+  const double shift = std::clamp(-c.y() / (2.0 * c.z()), -1.0 * kFitHalfWidth, 1.0 * kFitHalfWidth);
+  const double curv = 2.0 * c.z() / (kGrid_s * kGrid_s);  // per s^2
+  const double r = e.correlation;
+  e.offset_s = kGrid_s * (best + shift);
+  e.sigma_s = std::sqrt((1 - r * r) / (e.fixes * r * -curv));
   e.found = true;
   return e;
 }
@@ -151,7 +206,7 @@ TimeOffsetEstimate estimate_time_offset(const std::vector<ImuSample>& imu, const
 }
 
 std::string start_time_offset_from_recording(NavdConfig& cfg, const RunInputs& in) {
-  if (!cfg.filter.states.gps_time_offset || !cfg.reprocess.time_offset_search) return {};
+  if (!cfg.reprocess.time_offset_search) return {};
   // The vehicle's forward axis in IMU axes: C_b_v's first row.
   const TimeOffsetEstimate e = estimate_time_offset(in.imu, in.gps, cfg.filter.imu.C_b_v.row(0).transpose());
   std::string out;
@@ -165,20 +220,32 @@ std::string start_time_offset_from_recording(NavdConfig& cfg, const RunInputs& i
                     c->correlation, c->fixes);
     out += line;
   }
-  if (e.found) {
+  GpsConfig& gps = cfg.filter.gps;
+  const char* from = e.from_speed ? "speed" : "course";
+  if (!e.found) {
+    std::snprintf(line, sizeof line, "gps.time_offset_s: not found in the recording, stays %.4f s\n", gps.time_offset_s);
+  } else if (cfg.filter.states.gps_time_offset) {
     std::snprintf(line, sizeof line, "gps.time_offset_s: %.4f s from the %s, the time-offset state's start\n",
-                  e.offset_s, e.from_speed ? "speed" : "course");
-    cfg.filter.gps.time_offset_s = e.offset_s;
+                  e.offset_s, from);
+    gps.time_offset_s = e.offset_s;
     // Found independently of the lever arm, it tells the state apart from
     // the lever arm's along-track part (l_x = v dt at one speed).
-    if (e.sigma_s < cfg.filter.gps.time_offset_sigma_s) {
-      std::snprintf(line, sizeof line, "%sgps.time_offset_sigma_s: %.4f s, the search's\n", std::string(line).c_str(),
-                    e.sigma_s);
-      cfg.filter.gps.time_offset_sigma_s = e.sigma_s;
+    if (e.sigma_s < gps.time_offset_sigma_s) {
+      out += line;
+      std::snprintf(line, sizeof line, "gps.time_offset_sigma_s: %.4f s, the search's\n", e.sigma_s);
+      gps.time_offset_sigma_s = e.sigma_s;
     }
+  } else if (std::abs(e.offset_s - gps.time_offset_s) > kSignificant * e.sigma_s) {
+    // Without the state the offset is a fixed correction: changed only when
+    // the recording shows the configured one wrong.
+    std::snprintf(line, sizeof line,
+                  "gps.time_offset_s: %.4f s from the %s, a fixed correction (%.4f s configured, %.0f sigma off; "
+                  "the gps_time_offset state would refine it)\n",
+                  e.offset_s, from, gps.time_offset_s, std::abs(e.offset_s - gps.time_offset_s) / e.sigma_s);
+    gps.time_offset_s = e.offset_s;
   } else {
-    std::snprintf(line, sizeof line, "gps.time_offset_s: not found in the recording, stays %.4f s\n",
-                  cfg.filter.gps.time_offset_s);
+    std::snprintf(line, sizeof line, "gps.time_offset_s: stays %.4f s (the recording's is within %.0f sigma)\n",
+                  gps.time_offset_s, kSignificant);
   }
   return out + line;
 }

@@ -50,11 +50,12 @@ TimeOffsetEstimate estimate_time_offset(const std::vector<ImuSample>& imu, const
                                         const Eigen::Vector3d& forward_b = Eigen::Vector3d::UnitX(),
                                         double max_offset_s = 0.5, double min_speed_mps = 0.5);
 
-/// With the gps_time_offset state on and gps.time_offset_search set, the
-/// offset found in the inputs (vehicle forward: imu.body_to_vehicle_rpy_deg)
-/// becomes the state's start, gps.time_offset_s; not found, time_offset_s
-/// stays. Returns what it found and did, for the user; empty when it did not
-/// search.
+/// With gps.time_offset_search set, the offset found in the inputs (vehicle
+/// forward: imu.body_to_vehicle_rpy_deg) becomes gps.time_offset_s: with the
+/// gps_time_offset state on, the state's start (and the search's sigma its
+/// sigma when smaller); without, a fixed correction, only when more than 3
+/// sigma from the configured one. Not found, time_offset_s stays. Returns
+/// what it found and did, for the user; empty when it did not search.
 std::string start_time_offset_from_recording(NavdConfig& cfg, const RunInputs& in);
 
 }  // namespace navd::runtime

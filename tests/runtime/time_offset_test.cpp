@@ -108,9 +108,10 @@ TEST(TimeOffset, TheSpeedFindsItWhereTheLeverArmAndTheSideslipLeadTheCourse) {
   }
 }
 
-// Reprocessing starts the time-offset state from the search only with the
-// state on and gps.time_offset_search set; the search's sigma only when
-// smaller than the configured one.
+// Reprocessing takes the offset from the search only with
+// gps.time_offset_search set: the time-offset state's start (its sigma the
+// search's only when smaller), or without the state a fixed correction
+// when the configured one is more than 3 sigma off.
 TEST(TimeOffset, ReprocessingStartsTheStateFromTheSearchWhenAsked) {
   RunInputs in;
   car(0.1, in.imu, in.gps);
@@ -118,15 +119,21 @@ TEST(TimeOffset, ReprocessingStartsTheStateFromTheSearchWhenAsked) {
   cfg.filter.gps.time_offset_s = 0.03;
   cfg.filter.gps.time_offset_sigma_s = 0.1;
   NavdConfig off = cfg;
-  EXPECT_EQ(start_time_offset_from_recording(off, in), "") << "the state is off";
-  EXPECT_EQ(off.filter.gps.time_offset_s, 0.03);
-  cfg.filter.states.gps_time_offset = true;
-  off = cfg;
   off.reprocess.time_offset_search = false;
   EXPECT_EQ(start_time_offset_from_recording(off, in), "");
   EXPECT_EQ(off.filter.gps.time_offset_s, 0.03);
-  const std::string said = start_time_offset_from_recording(cfg, in);
-  EXPECT_NE(said.find("from the speed"), std::string::npos) << said;
+  // The state off: 0.03 s is far off, 0.1 s is not.
+  NavdConfig fixed = cfg;
+  std::string said = start_time_offset_from_recording(fixed, in);
+  EXPECT_NEAR(fixed.filter.gps.time_offset_s, 0.1, 0.01) << said;
+  EXPECT_NE(said.find("a fixed correction"), std::string::npos) << said;
+  EXPECT_EQ(fixed.filter.gps.time_offset_sigma_s, 0.1);
+  fixed.filter.gps.time_offset_s = 0.1;
+  said = start_time_offset_from_recording(fixed, in);
+  EXPECT_EQ(fixed.filter.gps.time_offset_s, 0.1) << said;
+  cfg.filter.states.gps_time_offset = true;
+  said = start_time_offset_from_recording(cfg, in);
+  EXPECT_NE(said.find("the time-offset state's start"), std::string::npos) << said;
   EXPECT_NEAR(cfg.filter.gps.time_offset_s, 0.1, 0.01) << said;
   EXPECT_LT(cfg.filter.gps.time_offset_sigma_s, 0.01) << said;
   NavdConfig tight = cfg;
