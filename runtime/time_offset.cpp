@@ -23,10 +23,11 @@ constexpr int kFitHalfWidth = 20;
 
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
-// The integral of an IMU signal over the IMU times (piecewise linear
-// between them), so that its mean over any interval is two look-ups.
-struct Integral {
-  std::vector<double> t_s, cum;  // cum[i]: integral up to t_s[i]
+// The integrals of two IMU signals over the IMU times (piecewise linear
+// between them), so that a mean over any interval is two look-ups: the rate
+// about the vertical (rad) and the specific force along forward_b (m/s).
+struct Integrals {
+  std::vector<double> t_s, yaw, fwd;  // yaw[i], fwd[i]: integrals up to t_s[i]
 };
 
 // The specific force of sample i as a rate (increments divided by their
@@ -35,34 +36,34 @@ Eigen::Vector3d force(const std::vector<ImuSample>& imu, std::size_t i, double d
   return imu[i].increments && dt > 0 ? Eigen::Vector3d(imu[i].f_b_mps2 / dt) : imu[i].f_b_mps2;
 }
 
-// The integrals of the rate about the vertical (rad) and of the specific
-// force along forward_b (m/s).
-void integrals(const std::vector<ImuSample>& imu, const Eigen::Vector3d& forward_b, Integral& yaw, Integral& fwd) {
+Integrals integrals(const std::vector<ImuSample>& imu, const Eigen::Vector3d& forward_b) {
   const std::size_t n = imu.size();
-  yaw.t_s.resize(n);
-  yaw.cum.assign(n, 0.0);
-  fwd.cum.assign(n, 0.0);
+  Integrals in;
+  std::vector<double>& t_s = in.t_s;
+  t_s.resize(n);
+  in.yaw.assign(n, 0.0);
+  in.fwd.assign(n, 0.0);
   std::vector<Eigen::Vector3d> cum_f(n + 1, Eigen::Vector3d::Zero());
   for (std::size_t i = 0; i < n; ++i) {
-    yaw.t_s[i] = ns_to_s(imu[i].t_ns);
-    cum_f[i + 1] = cum_f[i] + force(imu, i, i ? yaw.t_s[i] - yaw.t_s[i - 1] : 0.0);
+    t_s[i] = ns_to_s(imu[i].t_ns);
+    cum_f[i + 1] = cum_f[i] + force(imu, i, i ? t_s[i] - t_s[i - 1] : 0.0);
   }
-  fwd.t_s = yaw.t_s;
   std::size_t lo = 0, hi = 0;
   for (std::size_t i = 1; i < n; ++i) {
-    while (yaw.t_s[lo] < yaw.t_s[i] - 0.5 * kVerticalWindow_s) ++lo;
-    while (hi + 1 < n && yaw.t_s[hi + 1] <= yaw.t_s[i] + 0.5 * kVerticalWindow_s) ++hi;
+    while (t_s[lo] < t_s[i] - 0.5 * kVerticalWindow_s) ++lo;
+    while (hi + 1 < n && t_s[hi + 1] <= t_s[i] + 0.5 * kVerticalWindow_s) ++hi;
     const Eigen::Vector3d down = -(cum_f[hi + 1] - cum_f[lo]).normalized();  // specific force points up
-    const double dt = yaw.t_s[i] - yaw.t_s[i - 1];
+    const double dt = t_s[i] - t_s[i - 1];
     // An increment covers (t_{i-1}, t_i]; rates at the two ends are averaged
     // (a rectangle would shift the integral by half a sample).
     const double w = imu[i].increments ? imu[i].w_ib_b_radps.dot(down) / dt
                                        : 0.5 * (imu[i - 1].w_ib_b_radps + imu[i].w_ib_b_radps).dot(down);
-    yaw.cum[i] = yaw.cum[i - 1] + w * dt;
+    in.yaw[i] = in.yaw[i - 1] + w * dt;
     const double f = imu[i].increments ? force(imu, i, dt).dot(forward_b)
                                        : 0.5 * (imu[i - 1].f_b_mps2 + imu[i].f_b_mps2).dot(forward_b);
-    fwd.cum[i] = fwd.cum[i - 1] + f * dt;
+    in.fwd[i] = in.fwd[i - 1] + f * dt;
   }
+  return in;
 }
 
 // A GNSS rate over the interval between two consecutive fixes.
@@ -71,23 +72,24 @@ struct Rate {
 };
 
 // The offset tau in [-max_offset_s, max_offset_s] (1 ms steps) that best
-// correlates the GNSS rates with the IMU signal's means over the intervals
-// shifted by tau.
-TimeOffsetChannel search(const Integral& imu, const std::vector<Rate>& gnss, double max_offset_s) {
+// correlates the GNSS rates with the means of the IMU signal whose integral
+// over t_s is cum, over the intervals shifted by tau.
+TimeOffsetChannel search(const std::vector<double>& t_s, const std::vector<double>& cum,
+                         const std::vector<Rate>& gnss, double max_offset_s) {
   TimeOffsetChannel e;
   e.fixes = static_cast<int>(gnss.size());
   if (e.fixes < kMinFixes) return e;
   const int steps = static_cast<int>(std::lround(max_offset_s / kGrid_s));
   // The IMU integral on a 1 ms grid, so that an interval shifted by k ms is
   // its grid position plus k: two interpolations, no search.
-  const double t0 = imu.t_s.front();
-  const int cells = static_cast<int>((imu.t_s.back() - t0) / kGrid_s);
+  const double t0 = t_s.front();
+  const int cells = static_cast<int>((t_s.back() - t0) / kGrid_s);
   std::vector<double> grid(static_cast<std::size_t>(cells) + 1);
   for (std::size_t k = 0, i = 1; k < grid.size(); ++k) {  // i: the first IMU time after the grid's
     const double t = t0 + static_cast<double>(k) * kGrid_s;
-    while (i + 1 < imu.t_s.size() && imu.t_s[i] <= t) ++i;
-    const double u = std::clamp((t - imu.t_s[i - 1]) / (imu.t_s[i] - imu.t_s[i - 1]), 0.0, 1.0);
-    grid[k] = imu.cum[i - 1] + u * (imu.cum[i] - imu.cum[i - 1]);
+    while (i + 1 < t_s.size() && t_s[i] <= t) ++i;
+    const double u = std::clamp((t - t_s[i - 1]) / (t_s[i] - t_s[i - 1]), 0.0, 1.0);
+    grid[k] = cum[i - 1] + u * (cum[i] - cum[i - 1]);
   }
   struct At {
     int k;
@@ -177,8 +179,7 @@ TimeOffsetEstimate estimate_time_offset(const std::vector<ImuSample>& imu, const
                                         double min_speed_mps) {
   TimeOffsetEstimate e;
   if (imu.size() < 2 || gps.size() < 2) return e;
-  Integral yaw, fwd;
-  integrals(imu, forward_b.normalized(), yaw, fwd);
+  const Integrals in = integrals(imu, forward_b.normalized());
   // Between consecutive moving fixes with velocity: the course rate (rad/s,
   // about down: east of north positive) and the rate of the horizontal speed.
   std::vector<Rate> course, speed;
@@ -192,8 +193,8 @@ TimeOffsetEstimate estimate_time_offset(const std::vector<ImuSample>& imu, const
     course.push_back({a, b, dchi / (b - a)});
     speed.push_back({a, b, (sg - sp) / (b - a)});
   }
-  e.course = search(yaw, course, max_offset_s);
-  e.speed = search(fwd, speed, max_offset_s);
+  e.course = search(in.t_s, in.yaw, course, max_offset_s);
+  e.speed = search(in.t_s, in.fwd, speed, max_offset_s);
   // The speed's channel first: a lever arm ahead of the IMU, or the
   // sideslip of a turn, makes the course lead the heading by l/v + k v
   // (0.1 s at 5 m/s), which no offset explains; neither changes the speed.
